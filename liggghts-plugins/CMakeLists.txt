@@ -1,0 +1,4 @@
+add_subdirectory(core)
+if(IDEM_BUILD_LIGGGHTS)
+  add_subdirectory(styles)
+endif()

@@ -1,0 +1,38 @@
+// Contact kinematics of spheres (with each other and with walls): the geometry layer that
+// feeds the contact laws. Same sign convention as hertz_mindlin.h (normal from j to i).
+#pragma once
+
+#include <optional>
+
+#include "idem/contact/hertz_mindlin.h"
+
+namespace idem::contact {
+
+/// State of one rigid body at a contact, as the geometry layer needs it.
+struct BodyState {
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angularVelocity = Vec3::Zero();
+  double mass = 0.0;
+};
+
+/// A contact ready for a law: kinematics plus the lever arms (contact point - centre).
+struct Contact {
+  ContactKinematics kinematics;
+  Vec3 leverI = Vec3::Zero();
+  Vec3 leverJ = Vec3::Zero();
+};
+
+/// Sphere i against sphere j; nothing when they do not overlap. The contact point is the
+/// middle of the overlap (radius - overlap/2 from each centre), as in LIGGGHTS.
+/// Equivalent radius by eq. 10 with L = 2r, effective mass by eq. 9.
+std::optional<Contact> sphereSphereContact(const BodyState& i, double radiusI, const BodyState& j,
+                                           double radiusJ);
+
+/// Sphere i against a flat wall surface through `wallPoint` with unit `wallNormal` pointing
+/// towards the sphere's side; the wall translates with `wallVelocity`. The wall is rigid with
+/// infinite mass and diameter (eqs. 9-10 give m* = m_i, R* = r_i).
+std::optional<Contact> sphereWallContact(const BodyState& i, double radiusI, const Vec3& wallPoint,
+                                         const Vec3& wallNormal, const Vec3& wallVelocity);
+
+}  // namespace idem::contact

@@ -1,0 +1,157 @@
+#include "fix_contact_history_idem.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int kInitialCapacity = 8;
+}
+
+FixContactHistoryIdem::FixContactHistoryIdem(LAMMPS* lmp, int narg, char** arg)
+    : Fix(lmp, narg, arg) {
+  if (narg != 4)
+    error->all(FLERR, "Illegal fix contacthistory/idem command: expected 'fix ID group "
+                      "contacthistory/idem N' with N = history values per contact");
+  historySize_ = force->inumeric(FLERR, arg[3]);
+  if (historySize_ < 1) error->all(FLERR, "fix contacthistory/idem: N must be >= 1");
+  capacity_ = kInitialCapacity;
+  create_attribute = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nmax; ++i) npartner_[i] = 0;
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
+}
+
+FixContactHistoryIdem::~FixContactHistoryIdem() {
+  atom->delete_callback(id, 0);
+  memory->destroy(npartner_);
+  memory->destroy(partner_);
+  memory->destroy(stamp_);
+  memory->destroy(values_);
+}
+
+void FixContactHistoryIdem::grow_arrays(int nmax) {
+  memory->grow(npartner_, nmax, "contacthistory/idem:npartner");
+  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
+  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
+  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
+               "contacthistory/idem:values");
+  for (int i = nmax_; i < nmax; ++i) npartner_[i] = 0;
+  nmax_ = nmax;
+}
+
+void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
+  // Re-lay out the per-atom blocks with the larger stride (rare: the pack got denser).
+  const int oldCapacity = capacity_;
+  std::vector<tagint> p(partner_, partner_ + static_cast<size_t>(nmax_) * oldCapacity);
+  std::vector<int> s(stamp_, stamp_ + static_cast<size_t>(nmax_) * oldCapacity);
+  std::vector<double> v(values_, values_ + static_cast<size_t>(nmax_) * oldCapacity * historySize_);
+  capacity_ = newCapacity;
+  memory->destroy(partner_);
+  memory->destroy(stamp_);
+  memory->destroy(values_);
+  partner_ = nullptr;
+  stamp_ = nullptr;
+  values_ = nullptr;
+  const int nmax = nmax_;
+  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
+  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
+  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
+               "contacthistory/idem:values");
+  for (int i = 0; i < nmax; ++i)
+    for (int k = 0; k < npartner_[i]; ++k) {
+      partner_[i * capacity_ + k] = p[i * oldCapacity + k];
+      stamp_[i * capacity_ + k] = s[i * oldCapacity + k];
+      std::copy_n(&v[(static_cast<size_t>(i) * oldCapacity + k) * historySize_], historySize_,
+                  &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_]);
+    }
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
+}
+
+double* FixContactHistoryIdem::find(int i, tagint partner, bool create) {
+  tagint* p = &partner_[static_cast<size_t>(i) * capacity_];
+  for (int k = 0; k < npartner_[i]; ++k)
+    if (p[k] == partner) {
+      stamp_[i * capacity_ + k] = sweep_;
+      return &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
+    }
+  if (!create) return nullptr;
+  if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
+  const int k = npartner_[i]++;
+  partner_[i * capacity_ + k] = partner;
+  stamp_[i * capacity_ + k] = sweep_;
+  double* v = &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
+  std::fill_n(v, historySize_, 0.0);
+  return v;
+}
+
+void FixContactHistoryIdem::endSweep() {
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    int kept = 0;
+    for (int k = 0; k < npartner_[i]; ++k) {
+      const size_t from = static_cast<size_t>(i) * capacity_ + k;
+      if (stamp_[from] != sweep_) continue;
+      const size_t to = static_cast<size_t>(i) * capacity_ + kept;
+      if (to != from) {
+        partner_[to] = partner_[from];
+        stamp_[to] = stamp_[from];
+        std::copy_n(&values_[from * historySize_], historySize_, &values_[to * historySize_]);
+      }
+      ++kept;
+    }
+    npartner_[i] = kept;
+  }
+}
+
+void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
+  npartner_[j] = npartner_[i];
+  std::copy_n(&partner_[static_cast<size_t>(i) * capacity_], npartner_[i],
+              &partner_[static_cast<size_t>(j) * capacity_]);
+  std::copy_n(&stamp_[static_cast<size_t>(i) * capacity_], npartner_[i],
+              &stamp_[static_cast<size_t>(j) * capacity_]);
+  std::copy_n(&values_[static_cast<size_t>(i) * capacity_ * historySize_],
+              npartner_[i] * historySize_, &values_[static_cast<size_t>(j) * capacity_ * historySize_]);
+}
+
+void FixContactHistoryIdem::set_arrays(int i) { npartner_[i] = 0; }
+
+int FixContactHistoryIdem::pack_exchange(int i, double* buf) {
+  int m = 0;
+  buf[m++] = ubuf(npartner_[i]).d;
+  for (int k = 0; k < npartner_[i]; ++k) {
+    buf[m++] = ubuf(partner_[static_cast<size_t>(i) * capacity_ + k]).d;
+    const double* v = &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
+    for (int d = 0; d < historySize_; ++d) buf[m++] = v[d];
+  }
+  return m;
+}
+
+int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
+  int m = 0;
+  const int n = static_cast<int>(ubuf(buf[m++]).i);
+  while (n > capacity_) growPartnerCapacity(2 * capacity_);
+  npartner_[nlocal] = n;
+  for (int k = 0; k < n; ++k) {
+    partner_[static_cast<size_t>(nlocal) * capacity_ + k] = static_cast<tagint>(ubuf(buf[m++]).i);
+    stamp_[static_cast<size_t>(nlocal) * capacity_ + k] = sweep_;
+    double* v = &values_[(static_cast<size_t>(nlocal) * capacity_ + k) * historySize_];
+    for (int d = 0; d < historySize_; ++d) v[d] = buf[m++];
+  }
+  return m;
+}
+
+double FixContactHistoryIdem::memory_usage() {
+  return static_cast<double>(nmax_) *
+         (sizeof(int) + capacity_ * (sizeof(tagint) + sizeof(int) + historySize_ * sizeof(double)));
+}

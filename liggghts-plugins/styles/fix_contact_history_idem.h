@@ -1,0 +1,64 @@
+#ifdef FIX_CLASS
+// Internal fix, created by pair hertz/mindlin and fix wall/hertz/mindlin.
+#else
+
+#ifndef LMP_FIX_CONTACT_HISTORY_IDEM_H
+#define LMP_FIX_CONTACT_HISTORY_IDEM_H
+
+#include "fix.h"
+#include "lmptype.h"
+
+namespace LAMMPS_NS {
+
+/// Per-contact history stored with the atoms: for each local atom, the partners it touches
+/// (global tags, or a wall's own id) and `historySize` doubles per contact.
+///
+/// Why not LIGGGHTS's FixContactHistory: it finds its pair style only when that is named
+/// exactly `gran` (and segfaults otherwise), and it relies on the neighbour list to carry
+/// the history. Here a contact's record lives with *both* atoms of the pair, written by
+/// whichever rank owns each atom; it migrates with the atom (pack_exchange) and survives
+/// neighbour-list rebuilds without any help from the neighbour list.
+///
+/// Use from a force loop (newton off):  beginSweep(); for each touching pair
+/// find(i, tag_j, true) ... ; endSweep() erases records that were not touched in the sweep
+/// (contacts that opened).
+class FixContactHistoryIdem : public Fix {
+ public:
+  FixContactHistoryIdem(class LAMMPS*, int, char**);
+  ~FixContactHistoryIdem() override;
+  int setmask() override { return 0; }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  double memory_usage() override;
+
+  int historySize() const { return historySize_; }
+  void beginSweep() { ++sweep_; }
+  /// The history values of the contact of local atom i with `partner`; with create, a new
+  /// zeroed record is made when there is none. Returns nullptr if absent and !create.
+  double* find(int i, tagint partner, bool create);
+  /// Erases the records of local atoms that find() did not visit since beginSweep().
+  void endSweep();
+  /// Number of contacts (records) of local atom i.
+  int contactCount(int i) const { return npartner_[i]; }
+
+ private:
+  void growPartnerCapacity(int newCapacity);
+
+  int historySize_ = 0;
+  int capacity_ = 0;  // records per atom
+  int nmax_ = 0;
+  int sweep_ = 0;
+  int* npartner_ = nullptr;
+  tagint* partner_ = nullptr;  // [nmax_ * capacity_]
+  int* stamp_ = nullptr;       // sweep that last visited the record
+  double* values_ = nullptr;   // [nmax_ * capacity_ * historySize_]
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,212 @@
+#include "pair_hertz_mindlin.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_contact_history_idem.h"
+#include "force.h"
+#include "idem/contact/sphere_contact.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using idem::contact::BodyState;
+using idem::contact::TangentialHistory;
+using idem::contact::Vec3;
+
+namespace {
+constexpr const char* kStyle = "pair hertz/mindlin";
+constexpr const char* kHistoryFixId = "idem_pair_history";
+
+Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
+}  // namespace
+
+PairHertzMindlin::PairHertzMindlin(LAMMPS* lmp) : Pair(lmp) {
+  single_enable = 0;
+  no_virial_fdotr_compute = 1;
+}
+
+PairHertzMindlin::~PairHertzMindlin() {
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairHertzMindlin::allocate() {
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 1; i <= n; ++i)
+    for (int j = i; j <= n; ++j) setflag[i][j] = 0;
+}
+
+void PairHertzMindlin::settings(int narg, char** arg) {
+  options_ = {};
+  for (int iarg = 0; iarg < narg;) {
+    const int used = options_.parse(lmp, kStyle, narg, arg, iarg);
+    if (!used) {
+      const std::string msg = std::string(kStyle) + ": unknown keyword '" + arg[iarg] +
+                              "'; accepted: " + idem::liggghts::HertzMindlinOptions::keywordList();
+      error->all(FLERR, msg.c_str());
+    }
+    iarg += used;
+  }
+}
+
+void PairHertzMindlin::coeff(int narg, char** arg) {
+  if (narg != 2)
+    error->all(FLERR, "pair hertz/mindlin: expected 'pair_coeff I J' (materials come from "
+                      "fix property/global, not from pair_coeff)");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  force->bounds(arg[0], atom->ntypes, ilo, ihi);
+  force->bounds(arg[1], atom->ntypes, jlo, jhi);
+  int count = 0;
+  for (int i = ilo; i <= ihi; ++i)
+    for (int j = std::max(jlo, i); j <= jhi; ++j) {
+      setflag[i][j] = 1;
+      ++count;
+    }
+  if (count == 0) error->all(FLERR, "pair hertz/mindlin: pair_coeff matched no atom types");
+}
+
+void PairHertzMindlin::init_style() {
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "pair hertz/mindlin requires atom_style sphere or granular "
+                      "(radius, rmass, omega, torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "pair hertz/mindlin requires ghost atoms to store velocity: "
+                      "use 'communicate single vel yes'");
+  if (force->newton_pair)
+    error->all(FLERR, "pair hertz/mindlin requires 'newton off' (contact history is kept by "
+                      "the owner of each atom)");
+
+  // Half neighbour list with the size-based (radius + skin) criterion of granular styles.
+  const int irequest = neighbor->request(this);
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->gran = 1;
+
+  // The history fix persists across runs; create it once.
+  const int ifix = modify->find_fix(kHistoryFixId);
+  if (ifix >= 0) {
+    history_ = static_cast<FixContactHistoryIdem*>(modify->fix[ifix]);
+  } else {
+    std::string size = std::to_string(TangentialHistory::kSize);
+    char* fixarg[4] = {const_cast<char*>(kHistoryFixId), const_cast<char*>("all"),
+                       const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str())};
+    modify->add_fix(4, fixarg);
+    history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(kHistoryFixId)]);
+  }
+
+  materials_.read(lmp, kStyle, options_);
+
+  // Largest radius per type, of present atoms and of those that insertion fixes will create.
+  const int n = atom->ntypes;
+  std::vector<double> local(n + 1, 0.0);
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (!modify->fix[i]->use_rad_for_cut_neigh_and_ghost()) continue;
+    for (int t = 1; t <= n; ++t) local[t] = std::max(local[t], modify->fix[i]->max_rad(t));
+  }
+  for (int i = 0; i < atom->nlocal; ++i)
+    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
+  maxRadius_.assign(n + 1, 0.0);
+  MPI_Allreduce(local.data(), maxRadius_.data(), n + 1, MPI_DOUBLE, MPI_MAX, world);
+}
+
+double PairHertzMindlin::init_one(int i, int j) {
+  if (!allocated) allocate();
+  if (setflag[i][j] == 0 && setflag[j][i] == 0) {
+    const std::string msg = std::string(kStyle) + ": no pair_coeff for atom types " +
+                            std::to_string(i) + " " + std::to_string(j);
+    error->all(FLERR, msg.c_str());
+  }
+  return maxRadius_[i] + maxRadius_[j];
+}
+
+void PairHertzMindlin::compute(int eflag, int vflag) {
+  if (eflag || vflag)
+    ev_setup(eflag, vflag);
+  else
+    evflag = vflag_fdotr = 0;
+
+  double** x = atom->x;
+  double** v = atom->v;
+  double** f = atom->f;
+  double** omega = atom->omega;
+  double** torque = atom->torque;
+  const double* radius = atom->radius;
+  const double* rmass = atom->rmass;
+  const int* type = atom->type;
+  const tagint* tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+
+  history_->beginSweep();
+  const int inum = list->inum;
+  const int* ilist = list->ilist;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i0 = ilist[ii];
+    const int* jlist = list->firstneigh[i0];
+    const int jnum = list->numneigh[i0];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j0 = jlist[jj] & NEIGHMASK;
+      // Quick reject before any other work: bounding spheres apart.
+      const double dx = x[i0][0] - x[j0][0], dy = x[i0][1] - x[j0][1], dz = x[i0][2] - x[j0][2];
+      const double radsum = radius[i0] + radius[j0];
+      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
+
+      // Canonical order (lower tag first): every rank that sees this pair computes the same
+      // bits, so 1 and N ranks give the same physics and both atoms' records stay identical.
+      const bool swapped = tag[j0] < tag[i0];
+      const int a = swapped ? j0 : i0;
+      const int b = swapped ? i0 : j0;
+      const BodyState bodyA{vec(x[a]), vec(v[a]), vec(omega[a]), rmass[a]};
+      const BodyState bodyB{vec(x[b]), vec(v[b]), vec(omega[b]), rmass[b]};
+      const auto contact = idem::contact::sphereSphereContact(bodyA, radius[a], bodyB, radius[b]);
+      if (!contact) continue;
+
+      const bool localA = a < nlocal, localB = b < nlocal;
+      double* recordA = localA ? history_->find(a, tag[b], true) : nullptr;
+      double* recordB = localB ? history_->find(b, tag[a], true) : nullptr;
+      const TangentialHistory previous = TangentialHistory::fromArray(recordA ? recordA : recordB);
+
+      const auto result = idem::contact::hertzMindlin(
+          contact->kinematics, materials_.pair(type[a], type[b]), previous, dt);
+      if (recordA) result.history.toArray(recordA);
+      if (recordB) result.history.toArray(recordB);
+
+      const Vec3 force = result.normalForce + result.tangentialForce;
+      const Vec3 torqueA = contact->leverI.cross(result.tangentialForce);
+      const Vec3 torqueB = contact->leverJ.cross(-result.tangentialForce);
+      for (int d = 0; d < 3; ++d) {
+        if (localA) {
+          f[a][d] += force[d];
+          torque[a][d] += torqueA[d];
+        }
+        if (localB) {
+          f[b][d] -= force[d];
+          torque[b][d] += torqueB[d];
+        }
+      }
+      if (evflag) {
+        const Vec3 del = bodyA.position - bodyB.position;
+        ev_tally_xyz(a, b, nlocal, 0, 0.0, 0.0, force[0], force[1], force[2], del[0], del[1],
+                     del[2]);
+      }
+    }
+  }
+  history_->endSweep();
+}
