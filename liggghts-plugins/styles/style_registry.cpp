@@ -4,6 +4,8 @@
 #include <string>
 
 #include "fix_contact_history_idem.h"
+#include "fix_nve_polyhedron.h"
+#include "fix_polyhedron_shapes.h"
 #include "fix_wall_hertz_mindlin.h"
 #include "force.h"
 #include "input.h"
@@ -73,6 +75,8 @@ const PairEntry kPairs[] = {
 const FixEntry kFixes[] = {
     {"wall/hertz/mindlin", &createFix<FixWallHertzMindlin>},
     {"contacthistory/idem", &createFix<FixContactHistoryIdem>},
+    {"polyhedron/shapes", &createFix<FixPolyhedronShapes>},
+    {"nve/polyhedron", &createFix<FixNVEPolyhedron>},
 };
 
 }  // namespace

@@ -1,0 +1,330 @@
+#include "fix_polyhedron_shapes.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "idem/rigid/rigid_body.h"
+#include "idem/shape/generators.h"
+#include "idem/shape/mesh_io.h"
+#include "memory.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+constexpr const char* kStyle = "fix polyhedron/shapes";
+constexpr const char* kShapes =
+    "random corners N aspectratio AR seed S | box A B C | regular "
+    "tetrahedron|cube|octahedron|dodecahedron|icosahedron | file PATH.off|.obj|.stl | sphere";
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kBorderValues = 6;  // shape, diameter, quaternion
+constexpr int kExchangeValues = 9;
+
+// splitmix64 (Steele et al. 2014): a well-mixed 64-bit hash, the same on every platform.
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+double unitDouble(std::uint64_t& state) {
+  state = splitmix64(state);
+  return (state >> 11) * (1.0 / 9007199254740992.0);  // 53 bits in [0, 1)
+}
+
+}  // namespace
+
+FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  auto fail = [&](const std::string& what) {
+    const std::string msg = std::string(kStyle) + ": " + what;
+    error->all(FLERR, msg.c_str());
+  };
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    fail("requires atom_style sphere or granular (radius, rmass, omega)");
+  typeTemplate_.assign(atom->ntypes + 1, kSphere);
+  int iarg = 3;
+  auto need = [&](int count, const char* what) {
+    if (iarg + count > narg) fail(std::string("expected ") + what);
+  };
+  bool anyType = false;
+  while (iarg < narg) {
+    const char* key = arg[iarg];
+    if (!strcmp(key, "type")) {
+      need(3, "type T SHAPE ...");
+      const int type = force->inumeric(FLERR, arg[iarg + 1]);
+      if (type < 1 || type > atom->ntypes)
+        fail("type " + std::to_string(type) + " is not an atom type (1.." +
+             std::to_string(atom->ntypes) + ")");
+      iarg += 2;
+      const char* kind = arg[iarg++];
+      std::shared_ptr<const idem::shape::ConvexPolyhedron> shape;
+      std::string name = std::string(kind);
+      try {
+        if (!strcmp(kind, "sphere")) {
+          typeTemplate_[type] = kSphere;
+          anyType = true;
+          continue;
+        } else if (!strcmp(kind, "random")) {
+          need(6, "random corners N aspectratio AR seed S");
+          if (strcmp(arg[iarg], "corners") || strcmp(arg[iarg + 2], "aspectratio") ||
+              strcmp(arg[iarg + 4], "seed"))
+            fail("expected random corners N aspectratio AR seed S");
+          const int corners = force->inumeric(FLERR, arg[iarg + 1]);
+          const double ar = force->numeric(FLERR, arg[iarg + 3]);
+          const long long s = std::atoll(arg[iarg + 5]);
+          if (corners < 4) fail("random corners must be >= 4, got " + std::to_string(corners));
+          if (!(ar > 0.0)) fail("aspectratio must be > 0");
+          name += " corners " + std::string(arg[iarg + 1]) + " AR " + arg[iarg + 3];
+          shape = std::make_shared<const idem::shape::ConvexPolyhedron>(
+              idem::shape::randomSpheroidPolyhedron(corners, ar, static_cast<std::uint64_t>(s))
+                  .scaledToEquivalentDiameter(1.0));
+          iarg += 6;
+        } else if (!strcmp(kind, "box")) {
+          need(3, "box A B C");
+          shape = std::make_shared<const idem::shape::ConvexPolyhedron>(
+              idem::shape::box(force->numeric(FLERR, arg[iarg]), force->numeric(FLERR, arg[iarg + 1]),
+                               force->numeric(FLERR, arg[iarg + 2]))
+                  .scaledToEquivalentDiameter(1.0));
+          iarg += 3;
+        } else if (!strcmp(kind, "regular")) {
+          need(1, "regular NAME");
+          name += std::string(" ") + arg[iarg];
+          shape = std::make_shared<const idem::shape::ConvexPolyhedron>(
+              idem::shape::regularSolid(idem::shape::regularSolidFromName(arg[iarg]), 1.0)
+                  .scaledToEquivalentDiameter(1.0));
+          iarg += 1;
+        } else if (!strcmp(kind, "file")) {
+          need(1, "file PATH");
+          name += std::string(" ") + arg[iarg];
+          shape = std::make_shared<const idem::shape::ConvexPolyhedron>(
+              idem::shape::readPolyhedron(arg[iarg]).scaledToEquivalentDiameter(1.0));
+          iarg += 1;
+        } else {
+          fail(std::string("unknown shape '") + kind + "'; accepted: " + kShapes);
+        }
+      } catch (const std::exception& e) {
+        fail("type " + std::to_string(type) + ": " + e.what());
+      }
+      typeTemplate_[type] = static_cast<int>(templates_.size());
+      templates_.push_back(shape);
+      templateNames_.push_back(name);
+      anyType = true;
+    } else if (!strcmp(key, "orientation")) {
+      need(2, "orientation random|aligned");
+      if (!strcmp(arg[iarg + 1], "random"))
+        randomOrientation_ = true;
+      else if (!strcmp(arg[iarg + 1], "aligned"))
+        randomOrientation_ = false;
+      else
+        fail(std::string("orientation '") + arg[iarg + 1] + "' is not accepted; use random or aligned");
+      iarg += 2;
+    } else if (!strcmp(key, "seed")) {
+      need(2, "seed S");
+      seed_ = static_cast<unsigned long long>(std::atoll(arg[iarg + 1]));
+      iarg += 2;
+    } else {
+      fail(std::string("unknown keyword '") + key + "'; accepted: type T SHAPE, orientation, seed");
+    }
+  }
+  if (!anyType) fail(std::string("needs at least one 'type T SHAPE' (SHAPE = ") + kShapes + ")");
+
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extvector = 1;
+
+  comm_forward = kBorderValues;
+  comm_border = kBorderValues;
+  create_attribute = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(2);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, kExchangeValues);
+
+  if (comm->me == 0 && screen)
+    for (size_t t = 0; t < templates_.size(); ++t)
+      fprintf(screen, "%s: template %zu '%s': %zu vertices, %zu faces, bounding/equivalent radius %.4f\n",
+              kStyle, t, templateNames_[t].c_str(), templates_[t]->vertices().size(),
+              templates_[t]->faces().size(), 2.0 * templates_[t]->boundingRadius());
+}
+
+FixPolyhedronShapes::~FixPolyhedronShapes() {
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 2);
+  memory->destroy(shape_);
+  memory->destroy(diameter_);
+  memory->sfree(quat_);
+  memory->sfree(angmom_);
+}
+
+int FixPolyhedronShapes::setmask() { return PRE_FORCE; }
+
+void FixPolyhedronShapes::init() {
+  if (force->newton_pair) error->all(FLERR, "fix polyhedron/shapes requires 'newton off'");
+  // Adopt the atoms that exist already, so that masses and the output of the run's step 0
+  // are the polyhedra's (ghosts follow in setup_pre_force).
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (shape_[i] == kUnadopted) adopt(i);
+  // Modify::setup() calls set_arrays() on every atom of a fix that is `just_created`, which
+  // would un-adopt them (and adopt() must run once per atom: it turns the sphere's mass into
+  // the polyhedron's). They are initialised here, so that reset is switched off.
+  just_created = 0;
+}
+
+void FixPolyhedronShapes::setup_pre_force(int) { adoptNewAtoms(); }
+void FixPolyhedronShapes::pre_force(int) { adoptNewAtoms(); }
+
+void FixPolyhedronShapes::adoptNewAtoms() {
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (shape_[i] == kUnadopted) adopt(i);
+  // Ghosts carry shape, size and orientation; refreshed every step (orientations change).
+  comm->forward_comm_fix(this);
+}
+
+void FixPolyhedronShapes::adopt(int i) {
+  const int t = typeTemplate_[atom->type[i]];
+  const double r = atom->radius[i];
+  if (t == kSphere) {
+    shape_[i] = kSphere;
+    diameter_[i] = 2.0 * r;
+    return;
+  }
+  const auto& unit = *templates_[t];
+  const double diameter = r / unit.boundingRadius();  // unit template: L = 1
+  const double density = atom->rmass[i] / (4.0 / 3.0 * kPi * r * r * r);
+  atom->rmass[i] = density * unit.volume() * diameter * diameter * diameter;
+  shape_[i] = t;
+  diameter_[i] = diameter;
+  idem::rigid::Quat q = idem::rigid::Quat::Identity();
+  if (randomOrientation_) {
+    // Uniform random rotation (Shoemake 1992) from a hash of the seed and the atom tag.
+    std::uint64_t state = splitmix64(seed_ ^ splitmix64(static_cast<std::uint64_t>(atom->tag[i])));
+    const double u1 = unitDouble(state), u2 = unitDouble(state), u3 = unitDouble(state);
+    q = idem::rigid::Quat(std::sqrt(u1) * std::cos(2 * kPi * u3), std::sqrt(1 - u1) * std::sin(2 * kPi * u2),
+                          std::sqrt(1 - u1) * std::cos(2 * kPi * u2), std::sqrt(u1) * std::sin(2 * kPi * u3));
+  }
+  quat_[i][0] = q.w();
+  quat_[i][1] = q.x();
+  quat_[i][2] = q.y();
+  quat_[i][3] = q.z();
+  double moments[3];
+  principalMoments(i, moments);
+  const idem::rigid::Vec3 l = idem::rigid::angularMomentum(
+      q, idem::rigid::Vec3(moments[0], moments[1], moments[2]),
+      idem::rigid::Vec3(atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]));
+  for (int d = 0; d < 3; ++d) angmom_[i][d] = l[d];
+}
+
+void FixPolyhedronShapes::principalMoments(int i, double moments[3]) const {
+  const int t = shape_[i];
+  if (t < 0) {  // solid sphere
+    const double r = 0.5 * diameter_[i];
+    moments[0] = moments[1] = moments[2] = 0.4 * atom->rmass[i] * r * r;
+    return;
+  }
+  const auto& unit = *templates_[t];
+  // unit template: moments per unit density scale with L^5, the volume with L^3
+  const double scale = atom->rmass[i] / unit.volume() * diameter_[i] * diameter_[i];
+  for (int d = 0; d < 3; ++d) moments[d] = unit.principalMoments()[d] * scale;
+}
+
+void FixPolyhedronShapes::grow_arrays(int nmax) {
+  memory->grow(shape_, nmax, "polyhedron/shapes:shape");
+  memory->grow(diameter_, nmax, "polyhedron/shapes:diameter");
+  quat_ = static_cast<double(*)[4]>(memory->srealloc(quat_, sizeof(double[4]) * nmax, "polyhedron/shapes:quat"));
+  angmom_ = static_cast<double(*)[3]>(memory->srealloc(angmom_, sizeof(double[3]) * nmax, "polyhedron/shapes:angmom"));
+  for (int i = nmax_; i < nmax; ++i) set_arrays(i);
+  nmax_ = nmax;
+}
+
+void FixPolyhedronShapes::set_arrays(int i) {
+  shape_[i] = kUnadopted;
+  diameter_[i] = 0.0;
+  quat_[i][0] = 1.0;
+  quat_[i][1] = quat_[i][2] = quat_[i][3] = 0.0;
+  angmom_[i][0] = angmom_[i][1] = angmom_[i][2] = 0.0;
+}
+
+void FixPolyhedronShapes::copy_arrays(int i, int j, int) {
+  shape_[j] = shape_[i];
+  diameter_[j] = diameter_[i];
+  for (int d = 0; d < 4; ++d) quat_[j][d] = quat_[i][d];
+  for (int d = 0; d < 3; ++d) angmom_[j][d] = angmom_[i][d];
+}
+
+int FixPolyhedronShapes::pack_exchange(int i, double* buf) {
+  buf[0] = shape_[i];
+  buf[1] = diameter_[i];
+  for (int d = 0; d < 4; ++d) buf[2 + d] = quat_[i][d];
+  for (int d = 0; d < 3; ++d) buf[6 + d] = angmom_[i][d];
+  return kExchangeValues;
+}
+
+int FixPolyhedronShapes::unpack_exchange(int nlocal, double* buf) {
+  shape_[nlocal] = static_cast<int>(buf[0]);
+  diameter_[nlocal] = buf[1];
+  for (int d = 0; d < 4; ++d) quat_[nlocal][d] = buf[2 + d];
+  for (int d = 0; d < 3; ++d) angmom_[nlocal][d] = buf[6 + d];
+  return kExchangeValues;
+}
+
+int FixPolyhedronShapes::pack_border(int n, int* list, double* buf) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = list[k];
+    buf[m++] = shape_[i];
+    buf[m++] = diameter_[i];
+    for (int d = 0; d < 4; ++d) buf[m++] = quat_[i][d];
+  }
+  return m;
+}
+
+int FixPolyhedronShapes::unpack_border(int n, int first, double* buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    shape_[i] = static_cast<int>(buf[m++]);
+    diameter_[i] = buf[m++];
+    for (int d = 0; d < 4; ++d) quat_[i][d] = buf[m++];
+  }
+  return m;
+}
+
+int FixPolyhedronShapes::pack_comm(int n, int* list, double* buf, int, int*) {
+  pack_border(n, list, buf);
+  return kBorderValues;  // LIGGGHTS 3.8: values PER ATOM (PLATFORM.md trap 3)
+}
+
+void FixPolyhedronShapes::unpack_comm(int n, int first, double* buf) { unpack_border(n, first, buf); }
+
+double FixPolyhedronShapes::memory_usage() {
+  return static_cast<double>(nmax_) * (sizeof(int) + sizeof(double) * 8);
+}
+
+double FixPolyhedronShapes::compute_vector(int n) {
+  // rotational energy 1/2 w.L and angular momentum about the centres of mass
+  double local[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit) || shape_[i] == kUnadopted) continue;
+    double moments[3];
+    principalMoments(i, moments);
+    const idem::rigid::Vec3 l(angmom_[i][0], angmom_[i][1], angmom_[i][2]);
+    local[0] += idem::rigid::rotationalEnergy(
+        idem::rigid::Quat(quat_[i][0], quat_[i][1], quat_[i][2], quat_[i][3]),
+        idem::rigid::Vec3(moments[0], moments[1], moments[2]), l);
+    for (int d = 0; d < 3; ++d) local[1 + d] += l[d];
+  }
+  double global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  return global[n];
+}

@@ -1,0 +1,89 @@
+#ifdef FIX_CLASS
+// Registered by style_registry.cpp as "polyhedron/shapes".
+#else
+
+#ifndef LMP_FIX_POLYHEDRON_SHAPES_H
+#define LMP_FIX_POLYHEDRON_SHAPES_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fix.h"
+#include "idem/shape/convex_polyhedron.h"
+
+namespace LAMMPS_NS {
+
+/// fix polyhedron/shapes: which atom types are convex polyhedra, and the per-atom state that
+/// atom_style sphere cannot hold (LIGGGHTS 3.8 cannot register atom styles).
+///
+/// Shapes are shared templates of unit equivalent diameter; a particle stores only its template
+/// index, its equivalent diameter L (the seed paper's size basis, eq. 10), its orientation
+/// (unit quaternion, body -> world) and its angular momentum: 9 numbers, 72 bytes more than a
+/// sphere. atom->radius is the bounding-sphere radius (the paper's first detection phase uses
+/// it with the neighbour skin as the "predetermined distance").
+///
+/// Atoms of a polyhedral type are adopted when they first appear, however they were created
+/// (create_atoms, read_data, any fix insert/*): the size follows from the radius LIGGGHTS gave
+/// them (taken as the bounding radius), the mass from the density it implied (kept, with the
+/// polyhedron's volume), the orientation is random (reproducible: a hash of seed and atom tag,
+/// so independent of the number of ranks) or aligned. Reference: docs/fix_polyhedron_shapes.md.
+class FixPolyhedronShapes : public Fix {
+ public:
+  FixPolyhedronShapes(class LAMMPS*, int, char**);
+  ~FixPolyhedronShapes() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
+  int pack_border(int, int*, double*) override;
+  int unpack_border(int, int, double*) override;
+  int pack_comm(int, int*, double*, int, int*) override;
+  void unpack_comm(int, int, double*) override;
+  double memory_usage() override;
+  /// Global vector: rotational kinetic energy and total angular momentum (world) of the group.
+  double compute_vector(int) override;
+
+  // --- for the other polyhedron styles -------------------------------------------------
+  static constexpr int kSphere = -1;       ///< template index of an atom that is a sphere
+  static constexpr int kUnadopted = -2;    ///< not yet seen by adoptNewAtoms()
+  int templateOf(int i) const { return shape_[i]; }
+  bool isPolyhedron(int i) const { return shape_[i] >= 0; }
+  /// Unit template (equivalent diameter 1, body frame).
+  const idem::shape::ConvexPolyhedron& unitShape(int t) const { return *templates_[t]; }
+  int templateCount() const { return static_cast<int>(templates_.size()); }
+  const std::string& templateName(int t) const { return templateNames_[t]; }
+  double equivalentDiameter(int i) const { return diameter_[i]; }
+  double* quaternion(int i) { return quat_[i]; }  ///< (w, x, y, z), body -> world
+  double* angularMomentum(int i) { return angmom_[i]; }  ///< world frame
+  /// Principal moments of atom i (from its mass and size).
+  void principalMoments(int i, double moments[3]) const;
+  /// Adopts atoms created since the last call (see the class comment) and refreshes ghosts.
+  void adoptNewAtoms();
+
+ private:
+  void adopt(int i);
+
+  std::vector<std::shared_ptr<const idem::shape::ConvexPolyhedron>> templates_;
+  std::vector<std::string> templateNames_;
+  std::vector<int> typeTemplate_;  // per atom type: template index or kSphere
+  bool randomOrientation_ = true;
+  unsigned long long seed_ = 0;
+
+  int nmax_ = 0;
+  int* shape_ = nullptr;
+  double* diameter_ = nullptr;
+  double (*quat_)[4] = nullptr;
+  double (*angmom_)[3] = nullptr;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
