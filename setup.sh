@@ -18,8 +18,10 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # post-processing of validation runs (run with /usr/bin/python3)
   python3 python3-numpy python3-matplotlib python3-scipy
-  # CFD side of the coupler
-  openfoam
+  # CFD side of the coupler (openfoam-examples: the tutorials the idemFoam tests compare with)
+  openfoam openfoam-examples bc
+  # peak-memory figures of the benchmarks (/usr/bin/time -v)
+  time
 )
 
 missing=()
@@ -33,6 +35,10 @@ if ((${#missing[@]})); then
   apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 [[ "${1:-}" == "--no-build" ]] && exit 0
+
+# OpenFOAM ships no headers: idemFoam compiles against the matching source package
+# (pinned to 1912.200626), unpacked once into /usr/local/share/idem/openfoam-src.
+bash foam-coupler/openfoam/prepare-headers.sh
 
 BUILD_DIR=${IDEM_BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr/local

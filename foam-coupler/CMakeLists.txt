@@ -1,1 +1,5 @@
 add_subdirectory(exchange)
+option(IDEM_BUILD_FOAM "Build idemFoam (needs OpenFOAM headers from prepare-headers.sh)" ON)
+if(IDEM_BUILD_FOAM)
+  add_subdirectory(openfoam)
+endif()

@@ -19,6 +19,4 @@ if(TARGET idem_exchange)
   endif()
 endif()
 
-if(IDEM_BUILD_LIGGGHTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
-  add_subdirectory(integration)
-endif()
+add_subdirectory(integration)

@@ -6,6 +6,7 @@
 #include "fix_contact_history_idem.h"
 #include "fix_nve_polyhedron.h"
 #include "fix_polyhedron_shapes.h"
+#include "fix_vtk_polyhedron.h"
 #include "fix_wall_hertz_mindlin.h"
 #include "force.h"
 #include "input.h"
@@ -77,6 +78,7 @@ const FixEntry kFixes[] = {
     {"contacthistory/idem", &createFix<FixContactHistoryIdem>},
     {"polyhedron/shapes", &createFix<FixPolyhedronShapes>},
     {"nve/polyhedron", &createFix<FixNVEPolyhedron>},
+    {"vtk/polyhedron", &createFix<FixVtkPolyhedron>},
 };
 
 }  // namespace
