@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -75,6 +76,16 @@ void FixVtkPolyhedron::write() {
   if (comm->me != 0) return;
 
   const int n = static_cast<int>(all.size() / kRecord);
+  // Order by atom tag: the file is the same whatever the decomposition.
+  std::vector<int> byTag(n);
+  for (int k = 0; k < n; ++k) byTag[k] = k;
+  std::sort(byTag.begin(), byTag.end(), [&](int a, int b) { return all[a * kRecord] < all[b * kRecord]; });
+  {
+    std::vector<double> sorted(all.size());
+    for (int k = 0; k < n; ++k)
+      std::copy_n(&all[byTag[k] * kRecord], kRecord, &sorted[k * kRecord]);
+    all.swap(sorted);
+  }
   std::vector<idem::rigid::Vec3> points;
   std::vector<std::vector<int>> polygons;
   std::vector<int> cellParticle;  // record index of each cell

@@ -8,8 +8,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 cd "$work"
-"$exe" -in "$here/in.motion" -var OUT one.dump -log none > one.out 2>&1 || { tail one.out; exit 1; }
-mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.motion" -var OUT two.dump -log none > two.out 2>&1 || { tail two.out; exit 1; }
+"$exe" -in "$here/in.motion" -var OUT one.dump -var VTK one -log none > one.out 2>&1 || { tail one.out; exit 1; }
+mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.motion" -var OUT two.dump -var VTK two -log none > two.out 2>&1 || { tail two.out; exit 1; }
 /usr/bin/python3 - <<'PY'
 import sys
 fails = 0
@@ -54,6 +54,32 @@ fails += not same
 crossed = all(abs(float(a[4])) * 2.0 > 0.2 for a in one)
 print(f"{'ok  ' if crossed else 'FAIL'} every particle crossed the rank boundary (|vx| t > box)")
 fails += not crossed
-print(f"polyhedron_motion: {6 - fails} passed, {fails} failed")
+# fix vtk/polyhedron: the box particle (id 2, box 1:2:3) must come out as a box of those edge
+# ratios whose volume is that of its equivalent sphere, and 1 and 2 ranks must write the same file.
+import itertools, math
+def vtk(path):
+    tok = open(path).read().split("\n")
+    i = next(k for k, l in enumerate(tok) if l.startswith("POINTS"))
+    n = int(tok[i].split()[1]); pts = [tuple(map(float, tok[i + 1 + k].split())) for k in range(n)]
+    j = next(k for k, l in enumerate(tok) if l.startswith("POLYGONS"))
+    m = int(tok[j].split()[1]); polys = [list(map(int, tok[j + 1 + k].split()[1:])) for k in range(m)]
+    def cells(name):
+        k = next(k for k, l in enumerate(tok) if l.startswith("SCALARS " + name))
+        return [float(tok[k + 2 + c]) for c in range(m)]
+    return pts, polys, cells("id"), cells("equivalentDiameter")
+pts, polys, ids, diam = vtk("one_20000.vtk")
+boxFaces = [p for p, i in zip(polys, ids) if i == 2]
+corners = sorted({v for p in boxFaces for v in p})
+edges = sorted({round(math.dist(pts[p[k]], pts[p[(k + 1) % 4]]), 12) for p in boxFaces for k in range(4)})
+a, b, c = (edges + [float("nan")] * 3)[:3] if len(edges) == 3 else (float("nan"),) * 3
+L = next(x for x, i in zip(diam, ids) if i == 2)
+ok = (len(boxFaces) == 6 and all(len(p) == 4 for p in boxFaces) and len(corners) == 8
+      and abs(b / a - 2) < 1e-6 and abs(c / a - 3) < 1e-6 and abs(a * b * c / (math.pi / 6 * L**3) - 1) < 1e-6)
+print(f"{'ok  ' if ok else 'FAIL'} vtk: box particle written as 6 quads, edges {a:.5g}:{b:.5g}:{c:.5g}, volume/equivalent-sphere volume {a*b*c/(math.pi/6*L**3):.9f}")
+fails += not ok
+same = open("one_20000.vtk").read() == open("two_20000.vtk").read()
+print(f"{'ok  ' if same else 'FAIL'} vtk: 1 and 2 ranks write identical files")
+fails += not same
+print(f"polyhedron_motion: {8 - fails} passed, {fails} failed")
 sys.exit(1 if fails else 0)
 PY
