@@ -26,7 +26,6 @@ using idem::contact::TangentialHistory;
 using idem::contact::Vec3;
 
 namespace {
-constexpr const char* kStyle = "pair hertz/mindlin";
 constexpr const char* kHistoryFixId = "idem_pair_history";
 
 Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
@@ -56,10 +55,11 @@ void PairHertzMindlin::allocate() {
 void PairHertzMindlin::settings(int narg, char** arg) {
   options_ = {};
   for (int iarg = 0; iarg < narg;) {
-    const int used = options_.parse(lmp, kStyle, narg, arg, iarg);
+    int used = options_.parse(lmp, styleName(), narg, arg, iarg);
+    if (!used) used = parseKeyword(narg, arg, iarg);
     if (!used) {
-      const std::string msg = std::string(kStyle) + ": unknown keyword '" + arg[iarg] +
-                              "'; accepted: " + idem::liggghts::HertzMindlinOptions::keywordList();
+      const std::string msg = std::string(styleName()) + ": unknown keyword '" + arg[iarg] +
+                              "'; accepted: " + keywordList();
       error->all(FLERR, msg.c_str());
     }
     iarg += used;
@@ -67,9 +67,12 @@ void PairHertzMindlin::settings(int narg, char** arg) {
 }
 
 void PairHertzMindlin::coeff(int narg, char** arg) {
-  if (narg != 2)
-    error->all(FLERR, "pair hertz/mindlin: expected 'pair_coeff I J' (materials come from "
-                      "fix property/global, not from pair_coeff)");
+  if (narg != 2) {
+    const std::string msg = std::string(styleName()) +
+                            ": expected 'pair_coeff I J' (materials come from fix "
+                            "property/global, not from pair_coeff)";
+    error->all(FLERR, msg.c_str());
+  }
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   force->bounds(arg[0], atom->ntypes, ilo, ihi);
@@ -80,19 +83,24 @@ void PairHertzMindlin::coeff(int narg, char** arg) {
       setflag[i][j] = 1;
       ++count;
     }
-  if (count == 0) error->all(FLERR, "pair hertz/mindlin: pair_coeff matched no atom types");
+  if (count == 0) {
+    const std::string msg = std::string(styleName()) + ": pair_coeff matched no atom types";
+    error->all(FLERR, msg.c_str());
+  }
 }
 
 void PairHertzMindlin::init_style() {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "pair hertz/mindlin requires atom_style sphere or granular "
-                      "(radius, rmass, omega, torque)");
-  if (comm->ghost_velocity == 0)
-    error->all(FLERR, "pair hertz/mindlin requires ghost atoms to store velocity: "
-                      "use 'communicate single vel yes'");
-  if (force->newton_pair)
-    error->all(FLERR, "pair hertz/mindlin requires 'newton off' (contact history is kept by "
-                      "the owner of each atom)");
+  auto require = [&](bool ok, const char* what) {
+    if (!ok) {
+      const std::string msg = std::string(styleName()) + " requires " + what;
+      error->all(FLERR, msg.c_str());
+    }
+  };
+  require(atom->radius_flag && atom->rmass_flag && atom->omega_flag && atom->torque_flag,
+          "atom_style sphere or granular (radius, rmass, omega, torque)");
+  require(comm->ghost_velocity != 0,
+          "ghost atoms to store velocity: use 'communicate single vel yes'");
+  require(!force->newton_pair, "'newton off' (contact history is kept by the owner of each atom)");
 
   // Half neighbour list with the size-based (radius + skin) criterion of granular styles.
   const int irequest = neighbor->request(this);
@@ -104,14 +112,21 @@ void PairHertzMindlin::init_style() {
   if (ifix >= 0) {
     history_ = static_cast<FixContactHistoryIdem*>(modify->fix[ifix]);
   } else {
-    std::string size = std::to_string(TangentialHistory::kSize);
+    std::string size = std::to_string(TangentialHistory::kSize + geometryHistorySize());
     char* fixarg[4] = {const_cast<char*>(kHistoryFixId), const_cast<char*>("all"),
                        const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str())};
     modify->add_fix(4, fixarg);
     history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(kHistoryFixId)]);
   }
 
-  materials_.read(lmp, kStyle, options_);
+  if (history_->historySize() != TangentialHistory::kSize + geometryHistorySize()) {
+    const std::string msg = std::string(styleName()) +
+                            ": the contact history of an earlier pair style is still defined; "
+                            "use 'clear' before changing pair styles";
+    error->all(FLERR, msg.c_str());
+  }
+  materials_.read(lmp, styleName(), options_);
+  initGeometry();
 
   // Largest radius per type, of present atoms and of those that insertion fixes will create.
   const int n = atom->ntypes;
@@ -129,7 +144,7 @@ void PairHertzMindlin::init_style() {
 double PairHertzMindlin::init_one(int i, int j) {
   if (!allocated) allocate();
   if (setflag[i][j] == 0 && setflag[j][i] == 0) {
-    const std::string msg = std::string(kStyle) + ": no pair_coeff for atom types " +
+    const std::string msg = std::string(styleName()) + ": no pair_coeff for atom types " +
                             std::to_string(i) + " " + std::to_string(j);
     error->all(FLERR, msg.c_str());
   }
@@ -143,17 +158,16 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
     evflag = vflag_fdotr = 0;
 
   double** x = atom->x;
-  double** v = atom->v;
   double** f = atom->f;
-  double** omega = atom->omega;
   double** torque = atom->torque;
   const double* radius = atom->radius;
-  const double* rmass = atom->rmass;
   const int* type = atom->type;
   const tagint* tag = atom->tag;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
 
+  const bool keepsGeometry = geometryHistorySize() > 0;
+  const int historySize = history_->historySize();
   history_->beginSweep();
   const int inum = list->inum;
   const int* ilist = list->ilist;
@@ -173,24 +187,37 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       const bool swapped = tag[j0] < tag[i0];
       const int a = swapped ? j0 : i0;
       const int b = swapped ? i0 : j0;
-      const BodyState bodyA{vec(x[a]), vec(v[a]), vec(omega[a]), rmass[a]};
-      const BodyState bodyB{vec(x[b]), vec(v[b]), vec(omega[b]), rmass[b]};
-      const auto contact = idem::contact::sphereSphereContact(bodyA, radius[a], bodyB, radius[b]);
-      if (!contact) continue;
-
       const bool localA = a < nlocal, localB = b < nlocal;
-      double* recordA = localA ? history_->find(a, tag[b], true) : nullptr;
-      double* recordB = localB ? history_->find(b, tag[a], true) : nullptr;
-      const TangentialHistory previous = TangentialHistory::fromArray(recordA ? recordA : recordB);
 
+      // Styles that keep geometry state (e.g. a warm start) hold a record while the bounding
+      // spheres overlap; the others only while the bodies touch.
+      double* recordA = nullptr;
+      double* recordB = nullptr;
+      auto openRecords = [&]() {
+        recordA = localA ? history_->find(a, tag[b], true) : nullptr;
+        recordB = localB ? history_->find(b, tag[a], true) : nullptr;
+      };
+      if (keepsGeometry) openRecords();
+      double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + TangentialHistory::kSize : nullptr;
+      idem::contact::Contact contact;
+      const bool touching = contactOf(a, b, geometry, contact);
+      if (keepsGeometry) {
+        double* other = recordA ? recordB : nullptr;  // the second local record, if any
+        if (!touching) std::fill_n(recordA ? recordA : recordB, TangentialHistory::kSize, 0.0);
+        if (other) std::copy_n(recordA, historySize, other);
+      }
+      if (!touching) continue;
+      if (!keepsGeometry) openRecords();
+
+      const TangentialHistory previous = TangentialHistory::fromArray(recordA ? recordA : recordB);
       const auto result = idem::contact::hertzMindlin(
-          contact->kinematics, materials_.pair(type[a], type[b]), previous, dt);
+          contact.kinematics, materials_.pair(type[a], type[b]), previous, dt);
       if (recordA) result.history.toArray(recordA);
       if (recordB) result.history.toArray(recordB);
 
       const Vec3 force = result.normalForce + result.tangentialForce;
-      const Vec3 torqueA = contact->leverI.cross(result.tangentialForce);
-      const Vec3 torqueB = contact->leverJ.cross(-result.tangentialForce);
+      const Vec3 torqueA = contact.leverI.cross(result.tangentialForce);
+      const Vec3 torqueB = contact.leverJ.cross(-result.tangentialForce);
       for (int d = 0; d < 3; ++d) {
         if (localA) {
           f[a][d] += force[d];
@@ -202,11 +229,24 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
         }
       }
       if (evflag) {
-        const Vec3 del = bodyA.position - bodyB.position;
+        const double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
         ev_tally_xyz(a, b, nlocal, 0, 0.0, 0.0, force[0], force[1], force[2], del[0], del[1],
                      del[2]);
       }
     }
   }
   history_->endSweep();
+}
+
+bool PairHertzMindlin::contactOf(int a, int b, double* /*geometryHistory*/,
+                                 idem::contact::Contact& contact) {
+  double** x = atom->x;
+  double** v = atom->v;
+  double** omega = atom->omega;
+  const BodyState bodyA{vec(x[a]), vec(v[a]), vec(omega[a]), atom->rmass[a]};
+  const BodyState bodyB{vec(x[b]), vec(v[b]), vec(omega[b]), atom->rmass[b]};
+  const auto c = idem::contact::sphereSphereContact(bodyA, atom->radius[a], bodyB, atom->radius[b]);
+  if (!c) return false;
+  contact = *c;
+  return true;
 }

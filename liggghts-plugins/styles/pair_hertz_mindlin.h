@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hertz_mindlin_materials.h"
+#include "idem/contact/sphere_contact.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
@@ -28,6 +29,21 @@ class PairHertzMindlin : public Pair {
   void coeff(int, char**) override;
   void init_style() override;
   double init_one(int, int) override;
+
+ protected:
+  // Geometry layer, the only part that differs between spheres and polyhedra: the force loop,
+  // the law and the history are shared (one place for each concept).
+  virtual const char* styleName() const { return "pair hertz/mindlin"; }
+  /// Parses a settings keyword of a derived style; returns the arguments consumed (0: unknown).
+  virtual int parseKeyword(int /*narg*/, char** /*arg*/, int /*iarg*/) { return 0; }
+  virtual const char* keywordList() const { return idem::liggghts::HertzMindlinOptions::keywordList(); }
+  /// Doubles of geometry state kept per contact after the tangential history (e.g. a
+  /// separating-direction cache). With 0, records exist only while the pair touches.
+  virtual int geometryHistorySize() const { return 0; }
+  virtual void initGeometry() {}
+  /// Contact of atoms a and b (a has the lower tag) whose bounding spheres overlap; false if
+  /// the bodies do not touch. `geometryHistory` (geometryHistorySize() doubles, or nullptr).
+  virtual bool contactOf(int a, int b, double* geometryHistory, idem::contact::Contact& contact);
 
  private:
   void allocate();
