@@ -328,3 +328,12 @@ double FixPolyhedronShapes::compute_vector(int n) {
   MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
   return global[n];
 }
+
+const idem::shape::ConvexPolyhedron& FixPolyhedronShapes::scaledShape(int i) {
+  const auto key = std::make_pair(shape_[i], diameter_[i]);
+  auto it = scaled_.find(key);
+  if (it == scaled_.end())
+    it = scaled_.emplace(key, std::make_unique<const idem::shape::ConvexPolyhedron>(
+                                  templates_[shape_[i]]->scaled(diameter_[i]))).first;
+  return *it->second;
+}

@@ -5,8 +5,10 @@
 #ifndef LMP_FIX_POLYHEDRON_SHAPES_H
 #define LMP_FIX_POLYHEDRON_SHAPES_H
 
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fix.h"
@@ -60,6 +62,9 @@ class FixPolyhedronShapes : public Fix {
   int templateCount() const { return static_cast<int>(templates_.size()); }
   const std::string& templateName(int t) const { return templateNames_[t]; }
   double equivalentDiameter(int i) const { return diameter_[i]; }
+  /// The shape of atom i at its size (body frame). Sizes are cached per (template, diameter):
+  /// a grading of N discrete sizes holds N copies per template, whatever the particle count.
+  const idem::shape::ConvexPolyhedron& scaledShape(int i);
   double* quaternion(int i) { return quat_[i]; }  ///< (w, x, y, z), body -> world
   double* angularMomentum(int i) { return angmom_[i]; }  ///< world frame
   /// Principal moments of atom i (from its mass and size).
@@ -72,7 +77,8 @@ class FixPolyhedronShapes : public Fix {
 
   std::vector<std::shared_ptr<const idem::shape::ConvexPolyhedron>> templates_;
   std::vector<std::string> templateNames_;
-  std::vector<int> typeTemplate_;  // per atom type: template index or kSphere
+  std::vector<int> typeTemplate_;
+  std::map<std::pair<int, double>, std::unique_ptr<const idem::shape::ConvexPolyhedron>> scaled_;  // per atom type: template index or kSphere
   bool randomOrientation_ = true;
   unsigned long long seed_ = 0;
 

@@ -216,8 +216,10 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       if (recordB) result.history.toArray(recordB);
 
       const Vec3 force = result.normalForce + result.tangentialForce;
-      const Vec3 torqueA = contact.leverI.cross(result.tangentialForce);
-      const Vec3 torqueB = contact.leverJ.cross(-result.tangentialForce);
+      // Torque of the whole force about each centre: for spheres the normal force passes
+      // through the centres (its moment vanishes to rounding), for polyhedra it does not.
+      const Vec3 torqueA = contact.leverI.cross(force);
+      const Vec3 torqueB = contact.leverJ.cross(-force);
       for (int d = 0; d < 3; ++d) {
         if (localA) {
           f[a][d] += force[d];

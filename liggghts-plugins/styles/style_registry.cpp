@@ -13,6 +13,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "pair_hertz_mindlin.h"
+#include "pair_polyhedron_hertz_mindlin.h"
 
 namespace LAMMPS_NS {
 
@@ -72,6 +73,7 @@ struct FixEntry {
 // The registration table: one line per style.
 const PairEntry kPairs[] = {
     {"hertz/mindlin", &createPair<PairHertzMindlin>},
+    {"polyhedron/hertz/mindlin", &createPair<PairPolyhedronHertzMindlin>},
 };
 const FixEntry kFixes[] = {
     {"wall/hertz/mindlin", &createFix<FixWallHertzMindlin>},

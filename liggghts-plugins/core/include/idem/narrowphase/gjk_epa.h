@@ -1,0 +1,111 @@
+// FAST narrow phase: GJK distance / intersection, then EPA penetration depth and normal, then
+// the clipped contact manifold (contact_manifold.h) for the contact point and type.
+//
+// Algorithms.
+//   * GJK: E. G. Gilbert, D. W. Johnson, S. S. Keerthi, "A fast procedure for computing the
+//     distance between complex objects in three-dimensional space", IEEE J. Robotics and
+//     Automation 4(2), 1988; in the form of G. van den Bergen, "Collision Detection in
+//     Interactive 3D Environments", Morgan Kaufmann 2004 (ch. 4; and "Proximity queries and
+//     penetration depth computation on 3D game objects", GDC 2001).
+//     Deviation: the closest point of the simplex is found with the Voronoi-region tests of
+//     C. Ericson, "Real-Time Collision Detection", 2005, sec. 5.1.5/5.1.6, instead of
+//     Johnson's sub-algorithm; and besides the epsilon test |v|^2 - v.w <= eps |v|^2 a repeated
+//     support pair (vertex indices of both bodies) terminates, which is exact for polytopes.
+//   * EPA: G. van den Bergen, GDC 2001 / book sec. 4.3.8 (expanding polytope), with the
+//     initial-simplex blow-up of libccd (danfis/libccd, ccd.c) when GJK stops on a face,
+//     edge or vertex of the Minkowski difference (touching or very shallow contacts).
+//     Deviation: the depth reported is re-evaluated from the two support functions along the
+//     final normal, s_n = h_j(n) + h_i(-n), which is exact to rounding even for overlaps of
+//     1e-12 of the size, where the EPA face distance itself carries plane-fit rounding.
+//
+// Warm start: the caller keeps one SeparationCache per pair and passes it back each step; it
+// holds the last normal and the last support vertices (hill-climbing hints). With
+// separatedEarlyOut, a cached direction that still separates the pair answers Separated
+// after two support evaluations (the gap returned is then a LOWER bound of the distance).
+#pragma once
+
+#include <array>
+
+#include "idem/narrowphase/types.h"
+
+namespace idem::narrowphase {
+
+/// Per-pair warm-start state of the FAST method (store it with the pair's contact history).
+struct SeparationCache {
+  Vec3 direction = Vec3::Zero();  ///< last normal (from j to i), world frame
+  int hintI = 0;                  ///< last support vertex of body i (hill-climbing start)
+  int hintJ = 0;                  ///< last support vertex of body j
+  bool valid = false;
+  static constexpr int kSize = 6;  ///< doubles when flattened for LIGGGHTS history
+  void toArray(double* out) const;
+  static SeparationCache fromArray(const double* in);
+};
+
+struct FastOptions {
+  Tolerances tolerances;
+  int maxGjkIterations = 64;
+  int maxEpaIterations = 128;
+  /// Answer Separated from the cached direction when it still separates (see above).
+  bool separatedEarlyOut = true;
+};
+
+/// FAST contact of body i and body j. Fills normal, overlap, witness points (the EPA / GJK
+/// closest points), contact point and type (contact_manifold.h); updates `cache`.
+ContactResult fastContact(const Body& i, const Body& j, SeparationCache& cache,
+                          const FastOptions& options = {});
+
+namespace detail {
+
+/// The two posed bodies with their rotation matrices, and the support mapping of the
+/// Minkowski difference A - B (A = body i, B = body j).
+struct PosedPair {
+  PosedPair(const Body& bi, const Body& bj)
+      : i(bi), j(bj), Ri(rotationOf(bi)), Rj(rotationOf(bj)) {}
+  const Body& i;
+  const Body& j;
+  Mat3 Ri, Rj;
+};
+
+/// A vertex of the Minkowski difference: w = a - b with a on body i, b on body j.
+struct SupportPoint {
+  Vec3 w = Vec3::Zero(), a = Vec3::Zero(), b = Vec3::Zero();
+  int ia = -1, ib = -1;  ///< vertex indices (exact identity of the point for polytopes)
+};
+
+/// Support point of A - B in direction d; hints are updated with the vertices found.
+SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ);
+
+struct Simplex {
+  std::array<SupportPoint, 4> p;
+  int size = 0;
+};
+
+enum class GjkOutcome { Separated, Intersecting, Indeterminate };
+
+struct GjkResult {
+  GjkOutcome outcome = GjkOutcome::Indeterminate;
+  Simplex simplex;        ///< final simplex (contains or touches the origin when intersecting)
+  Vec3 v = Vec3::Zero();  ///< closest point of the simplex to the origin (0 when it contains it)
+  Vec3 pointI = Vec3::Zero(), pointJ = Vec3::Zero();  ///< closest points, pointI - pointJ = v
+  int iterations = 0;
+};
+
+/// GJK from the initial direction (from j to i, need not be unit). `originTolerance` is the
+/// |v| below which the origin counts as reached (the pair then goes to EPA).
+GjkResult gjk(const PosedPair& pair, const Vec3& initialDirection, int& hintI, int& hintJ,
+              double originTolerance, int maxIterations);
+
+struct EpaResult {
+  bool converged = false;
+  Vec3 normal = Vec3::UnitZ();  ///< unit, from j to i
+  double depth = 0.0;           ///< EPA face distance (see the header comment)
+  Vec3 pointI = Vec3::Zero(), pointJ = Vec3::Zero();  ///< pointJ - pointI = depth * normal
+  int iterations = 0;
+};
+
+/// EPA seeded by a GJK simplex that contains or touches the origin.
+EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hintJ, double scale,
+              int maxIterations);
+
+}  // namespace detail
+}  // namespace idem::narrowphase

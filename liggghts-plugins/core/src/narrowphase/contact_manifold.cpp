@@ -1,0 +1,201 @@
+// Contact features, contact type and the clipped contact point; see contact_manifold.h.
+#include "idem/narrowphase/contact_manifold.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace idem::narrowphase {
+
+FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d,
+                              double featureAngle, int hint) {
+  const shape::ConvexPolyhedron& s = *b.shape;
+  const Vec3 dl = rotation.transpose() * d;
+  FeatureInfo f;
+  f.vertex = s.supportIndex(dl, hint);
+  // Faces at the support vertex only: the face whose normal is globally nearest to d need
+  // not touch the support vertex on a polyhedron with sharp, narrow normal cones.
+  for (int k = 0; k < static_cast<int>(s.faces().size()); ++k) {
+    bool touches = false;
+    for (int v : s.faces()[k]) touches = touches || v == f.vertex;
+    if (!touches) continue;
+    const double c = s.faceNormals()[k].dot(dl);
+    if (c > f.faceCosine) f.faceCosine = c, f.face = k;
+  }
+  if (f.faceCosine >= std::cos(featureAngle)) {
+    f.kind = Feature::Face;
+    return f;
+  }
+  const double sinTol = std::sin(featureAngle);
+  const Vec3& x = s.vertices()[f.vertex];
+  for (int w : s.neighbours(f.vertex)) {
+    const Vec3 e = s.vertices()[w] - x;
+    if (std::abs(e.dot(dl)) <= sinTol * e.norm()) {
+      f.kind = Feature::Edge;
+      return f;
+    }
+  }
+  f.kind = Feature::Vertex;
+  return f;
+}
+
+std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
+                                     const Vec3& m) {
+  std::vector<Vec3> out;
+  const std::size_t n = polygon.size();
+  if (n == 0) return out;
+  out.reserve(n + 2);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& a = polygon[k];
+    const Vec3& b = polygon[(k + 1) % n];
+    const double sa = (a - p).dot(m), sb = (b - p).dot(m);
+    if (sa >= 0.0) out.push_back(a);
+    if ((sa >= 0.0) != (sb >= 0.0)) {
+      // interpolate from the inside point so that both traversal directions agree
+      const bool aIn = sa >= 0.0;
+      const Vec3& in = aIn ? a : b;
+      const Vec3& ou = aIn ? b : a;
+      const double si = aIn ? sa : sb, so = aIn ? sb : sa;
+      out.push_back(in + (si / (si - so)) * (ou - in));
+    }
+  }
+  return out;
+}
+
+Vec3 polygonCentroid(const std::vector<Vec3>& polygon, double& area) {
+  area = 0.0;
+  if (polygon.empty()) return Vec3::Zero();
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : polygon) mean += p;
+  mean /= static_cast<double>(polygon.size());
+  if (polygon.size() < 3) return mean;
+  const Vec3& o = polygon[0];
+  Vec3 vectorArea = Vec3::Zero();
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+    vectorArea += 0.5 * (polygon[k] - o).cross(polygon[k + 1] - o);
+  area = vectorArea.norm();
+  if (!(area > 0.0)) return mean;
+  const Vec3 unit = vectorArea / area;
+  Vec3 c = Vec3::Zero();
+  double sum = 0.0;
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+    const double a = 0.5 * (polygon[k] - o).cross(polygon[k + 1] - o).dot(unit);
+    c += a * (o + polygon[k] + polygon[k + 1]) / 3.0;
+    sum += a;
+  }
+  return sum > 0.0 ? Vec3(c / sum) : mean;
+}
+
+namespace {
+
+std::vector<Vec3> faceWorld(const Body& b, const Mat3& R, int face) {
+  std::vector<Vec3> out;
+  for (int v : b.shape->faces()[face]) out.push_back(vertexWorld(b, R, v));
+  return out;
+}
+
+/// Clip `incident` to the prism over `reference` along `normal` (Sutherland–Hodgman).
+std::vector<Vec3> clipToReferencePrism(std::vector<Vec3> incident,
+                                       const std::vector<Vec3>& reference, const Vec3& normal) {
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& p : reference) centre += p;
+  centre /= static_cast<double>(reference.size());
+  for (std::size_t k = 0; k < reference.size() && !incident.empty(); ++k) {
+    const Vec3& a = reference[k];
+    const Vec3& b = reference[(k + 1) % reference.size()];
+    Vec3 m = normal.cross(b - a);
+    if (m.dot(centre - a) < 0.0) m = -m;  // inward side plane
+    incident = clipPolygonByPlane(incident, a, m);
+  }
+  return incident;
+}
+
+}  // namespace
+
+std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
+                               std::vector<Vec3>* penetrating) {
+  const shape::ConvexPolyhedron& s = *b.shape;
+  const int nv = static_cast<int>(s.vertices().size());
+  std::vector<Vec3> x(nv);
+  std::vector<double> h(nv);
+  for (int k = 0; k < nv; ++k) {
+    x[k] = vertexWorld(b, R, k);
+    h[k] = n.dot(x[k] - p);
+    if (penetrating && h[k] <= 0.0) penetrating->push_back(x[k]);
+  }
+  std::vector<Vec3> pts;
+  for (const shape::Edge& e : s.edges()) {
+    const double ha = h[e[0]], hb = h[e[1]];
+    if ((ha < 0.0) == (hb < 0.0)) continue;
+    const int in = ha < 0.0 ? e[0] : e[1], out = ha < 0.0 ? e[1] : e[0];
+    pts.push_back(x[in] + (h[in] / (h[in] - h[out])) * (x[out] - x[in]));
+  }
+  if (pts.size() < 3) return {};
+  // the section of a convex body is convex: order the points by angle about their mean
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<std::pair<double, int>> order(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    order[k] = {std::atan2(v.dot(pts[k] - mean), u.dot(pts[k] - mean)), static_cast<int>(k)};
+  std::sort(order.begin(), order.end());
+  std::vector<Vec3> loop;
+  for (const auto& o : order) loop.push_back(pts[o.second]);
+  return loop;
+}
+
+ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
+                                  const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
+                                  const Tolerances& tolerances) {
+  ManifoldPoint out;
+  const FeatureInfo fi = supportingFeature(i, Ri, -normal, tolerances.featureAngle);
+  const FeatureInfo fj = supportingFeature(j, Rj, normal, tolerances.featureAngle);
+  out.featureI = fi.kind;
+  out.featureJ = fj.kind;
+  const Vec3 middle = 0.5 * (witnessI + witnessJ);
+  out.point = middle;
+  if (fi.kind != Feature::Face && fj.kind != Feature::Face) return out;
+
+  // Phase 1: reference face = the face feature best aligned with the normal (ties: body j)
+  const bool refIsJ =
+      fj.kind == Feature::Face && (fi.kind != Feature::Face || fj.faceCosine >= fi.faceCosine);
+  const Body& ref = refIsJ ? j : i;
+  const Body& inc = refIsJ ? i : j;
+  const Mat3& Rref = refIsJ ? Rj : Ri;
+  const Mat3& Rinc = refIsJ ? Ri : Rj;
+  const int refFace = refIsJ ? fj.face : fi.face;
+  const Vec3 refNormal = Rref * ref.shape->faceNormals()[refFace];
+  const std::vector<Vec3> reference = faceWorld(ref, Rref, refFace);
+
+  // Phase 2: section of the incident body by the reference plane, clipped to the reference face
+  std::vector<Vec3> below;
+  const std::vector<Vec3> section = crossSection(inc, Rinc, reference[0], refNormal, &below);
+  const std::vector<Vec3> overlap = clipToReferencePrism(section, reference, normal);
+
+  // Phase 3: centroid (sliver or touching: mean of the incident vertices in the prism)
+  const double scale = pairScale(i, j);
+  double area = 0.0;
+  Vec3 c = middle;
+  if (!overlap.empty()) c = polygonCentroid(overlap, area);
+  if (!(area > 1e-24 * scale * scale)) {
+    area = 0.0;
+    std::vector<Vec3> near;
+    const double tol = tolerances.touching * scale + std::max(0.0, normal.dot(witnessJ - witnessI));
+    for (int k = 0; k < static_cast<int>(inc.shape->vertices().size()); ++k) {
+      const Vec3 x = vertexWorld(inc, Rinc, k);
+      if (refNormal.dot(x - reference[0]) <= tol) near.push_back(x);
+    }
+    if (!near.empty()) {
+      c = Vec3::Zero();
+      for (const Vec3& x : near) c += x;
+      c /= static_cast<double>(near.size());
+    }
+  }
+  // Phase 4: to the mid-plane of the overlap, like the sphere contact point
+  const double midHeight = normal.dot(middle);
+  out.point = c + (midHeight - normal.dot(c)) * normal;
+  out.area = area;
+  return out;
+}
+
+}  // namespace idem::narrowphase

@@ -1,0 +1,126 @@
+// Polyhedron against a plane and against the inside of a z-cylinder; see walls.h.
+#include "idem/narrowphase/walls.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "idem/narrowphase/contact_manifold.h"
+
+namespace idem::narrowphase {
+namespace {
+
+ContactStatus statusOf(double overlap, double tolerance) {
+  if (overlap > tolerance) return ContactStatus::Colliding;
+  if (overlap >= -tolerance) return ContactStatus::Touching;
+  return ContactStatus::Separated;
+}
+
+/// Depth-weighted mean of the vertices deeper than -tolerance (weights depth + tolerance).
+Vec3 weightedPenetratingMean(const std::vector<Vec3>& x, const std::vector<double>& depth,
+                             double tolerance) {
+  Vec3 c = Vec3::Zero();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (depth[k] >= -tolerance) {
+      const double w = depth[k] + tolerance;
+      c += w * x[k];
+      sum += w;
+    }
+  return sum > 0.0 ? Vec3(c / sum) : c;
+}
+
+std::vector<Vec3> worldVertices(const Body& b, const Mat3& R) {
+  std::vector<Vec3> x;
+  x.reserve(b.shape->vertices().size());
+  for (int k = 0; k < static_cast<int>(b.shape->vertices().size()); ++k)
+    x.push_back(vertexWorld(b, R, k));
+  return x;
+}
+
+}  // namespace
+
+ContactResult planeContact(const Body& particle, const PlaneWall& wall,
+                           const Tolerances& tolerances) {
+  ContactResult r;
+  const Mat3 R = rotationOf(particle);
+  const double scale = particle.shape->boundingRadius();
+  const double tolerance = tolerances.touching * scale;
+  const Vec3 n = wall.normal.normalized();
+  // Phase 1: heights of the vertices above the wall (relative to the particle centre's
+  // projection, so that the rounding is relative to the particle size)
+  const std::vector<Vec3> x = worldVertices(particle, R);
+  const double centreHeight = n.dot(particle.pose.position - wall.point);
+  std::vector<double> h(x.size()), depth(x.size());
+  int deepest = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    h[k] = centreHeight + n.dot(x[k] - particle.pose.position);
+    depth[k] = -h[k];
+    if (depth[k] > depth[deepest]) deepest = static_cast<int>(k);
+  }
+  r.normal = n;
+  r.overlap = depth[deepest];
+  r.status = statusOf(r.overlap, tolerance);
+  r.witnessI = x[deepest];
+  r.witnessJ = x[deepest] + depth[deepest] * n;
+  r.contactPoint = 0.5 * (r.witnessI + r.witnessJ);
+  if (r.status == ContactStatus::Separated) return r;
+  // Phase 2: cross-section centroid (or weighted penetrating vertices), to the mid-plane
+  double area = 0.0;
+  const std::vector<Vec3> section = crossSection(particle, R, wall.point, n);
+  Vec3 c = section.empty() ? Vec3::Zero() : polygonCentroid(section, area);
+  if (!(area > 1e-24 * scale * scale)) {
+    c = weightedPenetratingMean(x, depth, tolerance);
+    area = 0.0;
+  }
+  r.contactPoint = c - (n.dot(c - wall.point) + 0.5 * r.overlap) * n;
+  r.contactArea = area;
+  const FeatureInfo f = supportingFeature(particle, R, -n, tolerances.featureAngle);
+  r.featureI = f.kind;
+  r.featureJ = Feature::Face;
+  r.type = contactTypeOf(f.kind, Feature::Face);
+  return r;
+}
+
+ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
+                              const Tolerances& tolerances) {
+  ContactResult r;
+  const Mat3 R = rotationOf(particle);
+  const double scale = particle.shape->boundingRadius();
+  const double tolerance = tolerances.touching * scale;
+  const std::vector<Vec3> x = worldVertices(particle, R);
+  const Eigen::Vector2d axis(wall.centreX, wall.centreY);
+  auto radial = [&](const Vec3& p) { return Eigen::Vector2d(p.x() - axis.x(), p.y() - axis.y()); };
+  // Phase 1: radial depth of every vertex
+  std::vector<double> depth(x.size());
+  int deepest = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    depth[k] = radial(x[k]).norm() - wall.radius;
+    if (depth[k] > depth[deepest]) deepest = static_cast<int>(k);
+  }
+  r.overlap = depth[deepest];
+  r.status = statusOf(r.overlap, tolerance);
+  // Phase 2: weighted point, inward radial normal through it
+  const Vec3 c = r.status == ContactStatus::Separated
+                     ? x[deepest]
+                     : weightedPenetratingMean(x, depth, tolerance);
+  Eigen::Vector2d q = radial(c);
+  if (!(q.norm() > 0.0)) q = radial(x[deepest]);
+  if (!(q.norm() > 0.0)) q = Eigen::Vector2d(1.0, 0.0);
+  const Eigen::Vector2d e = q.normalized();
+  r.normal = Vec3(-e.x(), -e.y(), 0.0);
+  const Eigen::Vector2d rd = radial(x[deepest]).normalized();
+  r.witnessI = x[deepest];
+  r.witnessJ =
+      Vec3(axis.x() + wall.radius * rd.x(), axis.y() + wall.radius * rd.y(), x[deepest].z());
+  const double rc = wall.radius + 0.5 * r.overlap;
+  r.contactPoint = Vec3(axis.x() + rc * e.x(), axis.y() + rc * e.y(), c.z());
+  if (r.status == ContactStatus::Separated) return r;
+  const FeatureInfo f = supportingFeature(particle, R, -r.normal, tolerances.featureAngle);
+  r.featureI = f.kind;
+  r.featureJ = Feature::Face;
+  r.type = contactTypeOf(f.kind, Feature::Face);
+  return r;
+}
+
+}  // namespace idem::narrowphase

@@ -1,0 +1,75 @@
+#include "pair_polyhedron_hertz_mindlin.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_polyhedron_shapes.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+using idem::contact::BodyState;
+using idem::contact::Vec3;
+namespace np = idem::narrowphase;
+
+namespace {
+Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
+}  // namespace
+
+int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
+  if (strcmp(arg[iarg], "detection")) return 0;
+  if (iarg + 1 >= narg) error->all(FLERR, "pair polyhedron/hertz/mindlin: detection needs fast or exact");
+  try {
+    narrowPhase_.method = np::methodFromName(arg[iarg + 1]);
+  } catch (const std::exception& e) {
+    const std::string msg = std::string("pair polyhedron/hertz/mindlin: detection: ") + e.what();
+    error->all(FLERR, msg.c_str());
+  }
+  return 2;
+}
+
+const char* PairPolyhedronHertzMindlin::keywordList() const {
+  return "detection fast|exact, limitForce on|off, restitutionMapping tsuji|exact";
+}
+
+void PairPolyhedronHertzMindlin::initGeometry() {
+  shapes_ = nullptr;
+  for (int i = 0; i < modify->nfix; ++i)
+    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
+      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
+  if (!shapes_)
+    error->all(FLERR, "pair polyhedron/hertz/mindlin needs a fix polyhedron/shapes "
+                      "(which atom types are polyhedra)");
+}
+
+bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory,
+                                           idem::contact::Contact& contact) {
+  const bool polyA = shapes_->isPolyhedron(a), polyB = shapes_->isPolyhedron(b);
+  if (!polyA && !polyB) return PairHertzMindlin::contactOf(a, b, geometryHistory, contact);
+  if (polyA != polyB)
+    error->one(FLERR, "pair polyhedron/hertz/mindlin: contacts between a sphere type and a "
+                      "polyhedron type are not implemented yet; make every type a polyhedron "
+                      "or every type a sphere");
+  double** x = atom->x;
+  auto body = [&](int i) {
+    np::Body bi;
+    bi.shape = &shapes_->scaledShape(i);
+    const double* q = shapes_->quaternion(i);
+    bi.pose.position = vec(x[i]);
+    bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
+    return bi;
+  };
+  np::SeparationCache cache = np::SeparationCache::fromArray(geometryHistory);
+  const np::ContactResult result = np::collide(body(a), body(b), narrowPhase_, cache);
+  cache.toArray(geometryHistory);
+  if (!result.colliding()) return false;
+  const BodyState stateA{vec(x[a]), vec(atom->v[a]), vec(atom->omega[a]), atom->rmass[a]};
+  const BodyState stateB{vec(x[b]), vec(atom->v[b]), vec(atom->omega[b]), atom->rmass[b]};
+  const auto c = np::makeContact(result, stateA, shapes_->equivalentDiameter(a), stateB,
+                                 shapes_->equivalentDiameter(b));
+  if (!c) return false;
+  contact = *c;
+  return true;
+}

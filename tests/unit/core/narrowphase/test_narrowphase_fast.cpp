@@ -1,0 +1,315 @@
+// FAST narrow phase (GJK + EPA + clipped manifold) against analytic box answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "idem/narrowphase/narrowphase.h"
+#include "idem/shape/generators.h"
+
+namespace idem::narrowphase {
+namespace {
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+Quat randomRotation(std::mt19937_64& rng) {
+  return Quat(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1))
+      .normalized();
+}
+
+/// Places the shape so that its INPUT frame (the frame box() was built in) maps to the world
+/// by x_world = Q x_input + c, independent of the body-frame axis order.
+Body placed(const shape::ConvexPolyhedron& s, const Vec3& c, const Quat& Q = Quat::Identity()) {
+  Body b;
+  b.shape = &s;
+  b.pose.position = c + Q * s.inputCentroid();
+  b.pose.orientation = Q * Quat(Mat3(s.rotation().transpose()));
+  return b;
+}
+
+ContactResult fast(const Body& i, const Body& j) {
+  SeparationCache cache;
+  return fastContact(i, j, cache);
+}
+
+bool finite(const ContactResult& r) {
+  return r.normal.allFinite() && std::isfinite(r.overlap) && r.contactPoint.allFinite() &&
+         r.witnessI.allFinite() && r.witnessJ.allFinite();
+}
+
+TEST(NarrowPhaseFast, BoxesAlongFaceNormalsGiveTheAnalyticDepth) {
+  const shape::ConvexPolyhedron a = shape::box(1.0, 2.0, 3.0), b = shape::box(0.5, 1.5, 0.7);
+  const Vec3 ha(0.5, 1.0, 1.5), hb(0.25, 0.75, 0.35);
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0})
+      for (double depth : {1e-6, 1e-3, 0.1}) {
+        Vec3 c = Vec3(0.05, -0.1, 0.07);  // small lateral offset
+        c[axis] = sign * (ha[axis] + hb[axis] - depth);
+        const ContactResult r = fast(placed(a, c), placed(b, Vec3::Zero()));
+        ASSERT_EQ(r.status, ContactStatus::Colliding);
+        EXPECT_NEAR(r.overlap, depth, 1e-13);
+        EXPECT_NEAR(r.normal[axis], sign, 1e-12);
+        EXPECT_EQ(r.type, ContactType::FaceFace);
+        EXPECT_NEAR((r.witnessJ - r.witnessI - r.overlap * r.normal).norm(), 0.0, 1e-12);
+      }
+}
+
+TEST(NarrowPhaseFast, RandomlyRotatedPairKeepsTheAnalyticDepth) {
+  // A rigid motion of the whole scene changes nothing: depth as along the axes, normal rotated.
+  std::mt19937_64 rng(41);
+  const shape::ConvexPolyhedron a = shape::box(1.0, 1.0, 1.0), b = shape::box(2.0, 1.0, 0.5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Vec3 t(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    const double depth = uniform(rng, 1e-4, 0.2);
+    const Vec3 c(uniform(rng, -0.3, 0.3), uniform(rng, -0.2, 0.2), 0.5 + 0.25 - depth);
+    const ContactResult r = fast(placed(a, Q * c + t, Q), placed(b, t, Q));
+    ASSERT_EQ(r.status, ContactStatus::Colliding);
+    EXPECT_NEAR(r.overlap, depth, 1e-12);
+    EXPECT_NEAR((r.normal - Q * Vec3::UnitZ()).norm(), 0.0, 1e-10);
+  }
+}
+
+TEST(NarrowPhaseFast, RotatedCubeOnSlabPenetratesByItsLowestCorner) {
+  // Slab much wider than the cube: the minimum translation is vertical, s_n = top - min z,
+  // min z of a cube of half side h rotated by R = c_z - h sum_k |R_zk|.
+  std::mt19937_64 rng(42);
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
+                                slab = shape::box(20.0, 20.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Mat3 R = Q.toRotationMatrix();
+    const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
+    const double depth = uniform(rng, 1e-5, 0.05);
+    const Vec3 c(uniform(rng, -1, 1), uniform(rng, -1, 1), 0.5 + reach - depth);
+    const ContactResult r = fast(placed(cube, c, Q), placed(slab, Vec3::Zero()));
+    ASSERT_EQ(r.status, ContactStatus::Colliding);
+    EXPECT_NEAR(r.overlap, depth, 1e-12);
+    EXPECT_NEAR(r.normal.z(), 1.0, 1e-12);
+    EXPECT_NEAR(r.contactPoint.z(), 0.5 - 0.5 * depth, 1e-9);
+  }
+}
+
+TEST(NarrowPhaseFast, SweepThroughTouchingStartsAndStopsAtTheExactStep) {
+  // Cube i (turned 30 degrees about z) descends onto cube j in steps of 2^-10 (exact in
+  // binary); the faces touch at step 64. Then it rises again through the same positions.
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const Quat turn(Eigen::AngleAxisd(M_PI / 6, Vec3::UnitZ()));
+  const Body j = placed(cube, Vec3::Zero());
+  constexpr double step = 0x1.0p-10;
+  SeparationCache cache;
+  auto statusAt = [&](int k) {
+    const Body i = placed(cube, Vec3(0.1, 0.05, 1.0 + (64 - k) * step), turn);
+    return fastContact(i, j, cache).status;
+  };
+  for (int k = 0; k <= 128; ++k) {
+    const ContactStatus s = statusAt(k);
+    const ContactStatus expected = k < 64    ? ContactStatus::Separated
+                                   : k == 64 ? ContactStatus::Touching
+                                             : ContactStatus::Colliding;
+    EXPECT_EQ(s, expected) << "descending, step " << k;
+  }
+  for (int k = 128; k >= 0; --k) {
+    const ContactStatus s = statusAt(k);
+    const ContactStatus expected = k < 64    ? ContactStatus::Separated
+                                   : k == 64 ? ContactStatus::Touching
+                                             : ContactStatus::Colliding;
+    EXPECT_EQ(s, expected) << "rising, step " << k;
+  }
+}
+
+TEST(NarrowPhaseFast, GapOfSeparatedBoxesIsTheAnalyticDistance) {
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  // corner-to-corner across a diagonal gap g: distance g * sqrt(3)
+  const double g = 0.25;
+  SeparationCache cache;
+  FastOptions noEarlyOut;
+  noEarlyOut.separatedEarlyOut = false;
+  const ContactResult r = fastContact(placed(cube, Vec3::Constant(1.0 + g)),
+                                      placed(cube, Vec3::Zero()), cache, noEarlyOut);
+  EXPECT_EQ(r.status, ContactStatus::Separated);
+  EXPECT_NEAR(r.overlap, -g * std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR((r.normal - Vec3::Constant(1.0 / std::sqrt(3.0))).norm(), 0.0, 1e-10);
+  EXPECT_NEAR((r.witnessI - Vec3::Constant(0.5 + g)).norm(), 0.0, 1e-10);
+}
+
+TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquare) {
+  // Cube i on cube j, offset (0.3, 0.2), overlap 1e-3: the faces overlap on
+  // [-0.2, 0.5] x [-0.3, 0.5], centroid (0.15, 0.1), mid-plane z = 0.5 - overlap / 2.
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const double s = 1e-3;
+  const Vec3 expected(0.15, 0.1, 0.5 - 0.5 * s);
+  const Body j = placed(cube, Vec3::Zero());
+  const ContactResult r0 = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s)), j);
+  ASSERT_EQ(r0.status, ContactStatus::Colliding);
+  EXPECT_EQ(r0.type, ContactType::FaceFace);
+  EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
+  // tiny tilts: the point moves by O(angle), never jumps to a corner
+  std::mt19937_64 rng(43);
+  for (double angle : {1e-10, 1e-8, 1e-6, 1e-5}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec3 axis = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), 0.0).normalized();
+      const Quat tilt(Eigen::AngleAxisd(angle, axis));
+      const ContactResult r = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s), tilt), j);
+      ASSERT_EQ(r.status, ContactStatus::Colliding);
+      EXPECT_EQ(r.type, ContactType::FaceFace);
+      EXPECT_NEAR((r.contactPoint - expected).norm(), 0.0, 10.0 * angle + 1e-12) << angle;
+    }
+  }
+}
+
+TEST(NarrowPhaseFast, EdgeOnFaceContactPointIsTheMiddleOfTheClippedEdge) {
+  // Cube turned 45 degrees about x: its lowest edge is along x, at x in [x0-0.5, x0+0.5];
+  // on cube j (top face |x| <= 0.5) the clipped edge is [x0 - 0.5, 0.5].
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const Quat Q(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()));
+  const double s = 1e-4, x0 = 0.6, y0 = 0.1;
+  const ContactResult r =
+      fast(placed(cube, Vec3(x0, y0, 0.5 + std::sqrt(0.5) - s), Q), placed(cube, Vec3::Zero()));
+  ASSERT_EQ(r.status, ContactStatus::Colliding);
+  EXPECT_EQ(r.type, ContactType::EdgeFace);
+  EXPECT_NEAR(r.overlap, s, 1e-12);
+  EXPECT_NEAR(r.contactPoint.x(), 0.5 * ((x0 - 0.5) + 0.5), 1e-9);
+  EXPECT_NEAR(r.contactPoint.y(), y0, 1e-9);
+  EXPECT_NEAR(r.contactPoint.z(), 0.5 - 0.5 * s, 1e-9);
+}
+
+TEST(NarrowPhaseFast, ClassifiesTheSixContactTypesOfFig5c) {
+  // Overlapping by 1e-3 for the types the penetration normal keeps; vertex-vertex and
+  // vertex-edge at a gap of 1e-15 (Touching: closest-feature normal), see contact_manifold.h.
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const Quat edgeDownX(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()));
+  const Quat edgeUpY(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitY()));
+  // body diagonal (1,1,1) turned onto -z (vertex down) / +z (vertex up)
+  const Quat vertexDown = Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), -Vec3::UnitZ());
+  const Quat vertexUp = Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), Vec3::UnitZ());
+  auto reachOf = [](const Quat& q) {  // half height of the turned cube
+    const Mat3 R = q.toRotationMatrix();
+    return 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
+  };
+  struct Case {
+    Quat qi, qj;
+    Vec3 lateral;
+    double s;
+    ContactStatus status;
+    ContactType type;
+  };
+  const Case cases[] = {
+      {Quat::Identity(), Quat::Identity(), Vec3(0.01, 0.02, 0), 1e-3, ContactStatus::Colliding,
+       ContactType::FaceFace},
+      {edgeDownX, Quat::Identity(), Vec3(0.01, 0.02, 0), 1e-3, ContactStatus::Colliding,
+       ContactType::EdgeFace},
+      {vertexDown, Quat::Identity(), Vec3(0.01, 0.02, 0), 1e-3, ContactStatus::Colliding,
+       ContactType::VertexFace},
+      {edgeDownX, edgeUpY, Vec3(0.01, 0.02, 0), 1e-3, ContactStatus::Colliding,
+       ContactType::EdgeEdge},
+      {vertexDown, edgeUpY, Vec3(0.0, 0.02, 0), -1e-15, ContactStatus::Touching,
+       ContactType::VertexEdge},
+      {vertexDown, vertexUp, Vec3(0.0, 0.0, 0), -1e-15, ContactStatus::Touching,
+       ContactType::VertexVertex},
+  };
+  for (const Case& c : cases) {
+    const Vec3 at = c.lateral + Vec3(0, 0, reachOf(c.qi) + reachOf(c.qj) - c.s);
+    const ContactResult r = fast(placed(cube, at, c.qi), placed(cube, Vec3::Zero(), c.qj));
+    ASSERT_EQ(r.status, c.status) << contactTypeName(c.type);
+    EXPECT_EQ(r.type, c.type) << contactTypeName(c.type) << " got " << contactTypeName(r.type);
+    // (at a 1e-15 gap the closest-point direction is rounding-dominated: checked only when
+    // colliding)
+    if (c.status == ContactStatus::Colliding)
+      EXPECT_NEAR(r.normal.z(), 1.0, 1e-9) << contactTypeName(c.type);
+    EXPECT_TRUE(finite(r));
+  }
+}
+
+TEST(NarrowPhaseFast, OverlapsOf1eMinus12AreResolved) {
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const Body j = placed(cube, Vec3::Zero());
+  // face-face
+  for (double s : {1e-12, 1e-11, 1e-10}) {
+    const ContactResult r = fast(placed(cube, Vec3(0.2, 0.1, 1.0 - s)), j);
+    EXPECT_EQ(r.status, ContactStatus::Colliding);
+    EXPECT_NEAR(r.overlap, s, 2e-15);
+    EXPECT_TRUE(finite(r));
+  }
+  // vertex first
+  const Quat Q = Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), -Vec3::UnitZ());
+  const Mat3 R = Q.toRotationMatrix();
+  const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
+  for (double s : {1e-12, 1e-10}) {
+    const ContactResult r = fast(placed(cube, Vec3(0.0, 0.0, 0.5 + reach - s), Q), j);
+    EXPECT_EQ(r.status, ContactStatus::Colliding);
+    EXPECT_NEAR(r.overlap, s, 2e-15);
+    EXPECT_TRUE(finite(r));
+  }
+}
+
+TEST(NarrowPhaseFast, NearlyParallelFacesGiveTheLowestCornerDepth) {
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
+                                slab = shape::box(10.0, 10.0, 1.0);
+  for (double angle : {1e-12, 1e-9, 1e-6, 1e-4}) {
+    const Quat Q(Eigen::AngleAxisd(angle, Vec3(1, 2, 0).normalized()));
+    const Mat3 R = Q.toRotationMatrix();
+    const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
+    const double s = 1e-6;
+    const ContactResult r =
+        fast(placed(cube, Vec3(0.0, 0.0, 0.5 + reach - s), Q), placed(slab, Vec3::Zero()));
+    ASSERT_EQ(r.status, ContactStatus::Colliding) << angle;
+    EXPECT_NEAR(r.overlap, s, 1e-13) << angle;
+    EXPECT_NEAR(r.normal.z(), 1.0, 1e-9) << angle;
+    EXPECT_TRUE(finite(r));
+  }
+}
+
+TEST(NarrowPhaseFast, ExactlyTouchingConfigurationsAreTouchingWithoutNaN) {
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const Body j = placed(cube, Vec3::Zero());
+  const Quat edgeDownX(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitX()));
+  const Quat edgeUpY(Eigen::AngleAxisd(M_PI / 4, Vec3::UnitY()));
+  const double h = std::sqrt(0.5);
+  const Body cases[][2] = {
+      {placed(cube, Vec3(0.0, 0.0, 1.0)), j},  // face on face, aligned
+      {placed(cube, Vec3(1.0, 1.0, 1.0)), j},  // corner on corner
+      {placed(cube, Vec3(1.0, 0.0, 0.0)), j},  // side by side
+      {placed(cube, Vec3(0.3, 0.0, 2 * h), edgeDownX),
+       placed(cube, Vec3::Zero(), edgeUpY)},  // edge on edge
+  };
+  for (const auto& c : cases) {
+    const ContactResult r = fast(c[0], c[1]);
+    EXPECT_EQ(r.status, ContactStatus::Touching);
+    EXPECT_NEAR(r.overlap, 0.0, 1e-14);
+    EXPECT_TRUE(finite(r));
+  }
+}
+
+TEST(NarrowPhaseFast, WarmStartCacheGivesTheSameAnswer) {
+  std::mt19937_64 rng(44);
+  const shape::ConvexPolyhedron a = shape::randomSpheroidPolyhedron(25, 1.0, 3);
+  const shape::ConvexPolyhedron b = shape::randomSpheroidPolyhedron(25, 2.0, 4);
+  SeparationCache warm;
+  FastOptions exactGap;
+  exactGap.separatedEarlyOut = false;
+  Quat qi = randomRotation(rng), qj = randomRotation(rng);
+  for (int step = 0; step < 400; ++step) {  // i approaches, rotates, then leaves
+    const double x = 2.5 - 0.01 * (step < 200 ? step : 400 - step);
+    qi = (qi * Quat(Eigen::AngleAxisd(0.01, Vec3(0.3, 1, 0.2).normalized()))).normalized();
+    Body i{&a, {Vec3(x, 0.1, -0.05), qi}}, j{&b, {Vec3::Zero(), qj}};
+    SeparationCache cold;
+    SeparationCache warmCopy = warm;
+    const ContactResult rc = fastContact(i, j, cold, exactGap);
+    const ContactResult rw = fastContact(i, j, warm);
+    const ContactResult rwFull = fastContact(i, j, warmCopy, exactGap);
+    EXPECT_EQ(rc.status, rw.status) << step;
+    EXPECT_NEAR(rc.overlap, rwFull.overlap, 1e-12) << step;
+    if (rc.status == ContactStatus::Colliding) {
+      EXPECT_NEAR(rc.overlap, rw.overlap, 1e-12) << step;
+      EXPECT_NEAR((rc.normal - rw.normal).norm(), 0.0, 1e-9) << step;
+    } else {
+      EXPECT_LE(-rw.overlap, -rc.overlap + 1e-12) << "early-out gap is a lower bound";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace idem::narrowphase

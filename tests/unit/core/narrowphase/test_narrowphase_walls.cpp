@@ -1,0 +1,128 @@
+// Polyhedron against a plane and the inside of a z-cylinder: analytic vertex depths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "idem/narrowphase/walls.h"
+#include "idem/shape/generators.h"
+
+namespace idem::narrowphase {
+namespace {
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+Quat randomRotation(std::mt19937_64& rng) {
+  return Quat(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1))
+      .normalized();
+}
+Body placed(const shape::ConvexPolyhedron& s, const Vec3& c, const Quat& Q = Quat::Identity()) {
+  Body b;
+  b.shape = &s;
+  b.pose.position = c + Q * s.inputCentroid();
+  b.pose.orientation = Q * Quat(Mat3(s.rotation().transpose()));
+  return b;
+}
+
+TEST(NarrowPhaseWalls, PlaneDepthIsTheLowestCornerOfARotatedBox) {
+  // box with half extents h rotated by R: lowest point along n is c.n - sum_k h_k |n . R e_k|
+  std::mt19937_64 rng(71);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.5, 2.0);
+  const Vec3 h(0.5, 0.25, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Mat3 R = Q.toRotationMatrix();
+    const Vec3 n =
+        Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, 0.2, 1)).normalized();
+    const PlaneWall wall{Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)), n};
+    double reach = 0.0;
+    for (int k = 0; k < 3; ++k) reach += h[k] * std::abs(n.dot(R.col(k)));
+    const double depth = uniform(rng, -0.1, 0.1);
+    const Vec3 c = wall.point + (reach - depth) * n + Vec3(0.3, -0.2, 0.1).cross(n);
+    const ContactResult r = planeContact(placed(b, c, Q), wall);
+    EXPECT_NEAR(r.overlap, depth, 1e-12);
+    EXPECT_EQ(r.status, depth > 0 ? ContactStatus::Colliding : ContactStatus::Separated);
+    EXPECT_NEAR((r.normal - n).norm(), 0.0, 1e-15);
+    if (depth > 0) {  // the contact point lies s_n / 2 beyond the wall plane
+      EXPECT_NEAR(n.dot(r.contactPoint - wall.point), -0.5 * depth, 1e-12);
+      EXPECT_NEAR(n.dot(r.witnessI - wall.point), -depth, 1e-12);
+    }
+  }
+}
+
+TEST(NarrowPhaseWalls, FlatFaceOnPlaneActsAtTheFaceCentroidUnderTinyTilts) {
+  const shape::ConvexPolyhedron b = shape::box(2.0, 1.0, 0.5);
+  const double s = 1e-4;
+  const PlaneWall floor{Vec3(0, 0, 0), Vec3::UnitZ()};
+  const ContactResult r = planeContact(placed(b, Vec3(0.4, -0.3, 0.25 - s)), floor);
+  ASSERT_EQ(r.status, ContactStatus::Colliding);
+  EXPECT_EQ(r.type, ContactType::FaceFace);
+  EXPECT_NEAR((r.contactPoint - Vec3(0.4, -0.3, -0.5 * s)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r.contactArea, 2.0, 1e-12);
+  for (double angle : {1e-9, 1e-7, 1e-6}) {
+    const Quat tilt(Eigen::AngleAxisd(angle, Vec3(1, 1, 0).normalized()));
+    const ContactResult t = planeContact(placed(b, Vec3(0.4, -0.3, 0.25 - s), tilt), floor);
+    EXPECT_NEAR((t.contactPoint - Vec3(0.4, -0.3, -0.5 * t.overlap)).norm(), 0.0, 10 * angle)
+        << angle;
+  }
+  // vertex first: the section is a small triangle around the corner
+  const Quat corner = Quat::FromTwoVectors(Vec3(1, 1, 1).normalized(), -Vec3::UnitZ());
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const ContactResult v =
+      planeContact(placed(cube, Vec3(0.1, 0.2, std::sqrt(0.75) - s), corner), floor);
+  ASSERT_EQ(v.status, ContactStatus::Colliding);
+  EXPECT_EQ(v.type, ContactType::VertexFace);
+  EXPECT_NEAR(v.overlap, s, 1e-12);
+  EXPECT_NEAR((v.contactPoint - Vec3(0.1, 0.2, -0.5 * s)).norm(), 0.0, 1e-9);  // corner on the axis
+}
+
+TEST(NarrowPhaseWalls, ExactlyTouchingPlaneIsTouching) {
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const ContactResult r = planeContact(placed(cube, Vec3(0.2, 0.1, 0.5)), PlaneWall{});
+  EXPECT_EQ(r.status, ContactStatus::Touching);
+  EXPECT_TRUE(r.contactPoint.allFinite());
+  EXPECT_NEAR(r.overlap, 0.0, 1e-15);
+}
+
+TEST(NarrowPhaseWalls, CylinderDepthIsTheFarthestCorner) {
+  // cube of side a centred at (x0, 0, z0) inside a cylinder of radius R: the corners
+  // (x0 + a/2, +-a/2, .) are farthest, at radius sqrt((x0 + a/2)^2 + a^2/4)
+  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
+  const CylinderWall wall{2.0, 0.0, 0.0};
+  for (double x0 : {1.0, 1.4, 1.45, 1.5}) {
+    const ContactResult r = cylinderContact(placed(cube, Vec3(x0, 0.0, 0.3)), wall);
+    const double depth = std::hypot(x0 + 0.5, 0.5) - 2.0;
+    EXPECT_NEAR(r.overlap, depth, 1e-12) << x0;
+    EXPECT_EQ(r.status, depth > 0 ? ContactStatus::Colliding : ContactStatus::Separated) << x0;
+    if (depth > 0) {
+      EXPECT_NEAR((r.normal - (-Vec3::UnitX())).norm(), 0.0, 1e-12) << x0;  // symmetric in y
+      EXPECT_NEAR(r.contactPoint.y(), 0.0, 1e-12);
+      EXPECT_NEAR(r.contactPoint.z(), 0.3, 1e-12);
+      EXPECT_NEAR(r.contactPoint.x(), 2.0 + 0.5 * depth, 1e-12);
+      EXPECT_EQ(r.type, ContactType::FaceFace);  // the face x = x0 + a/2 faces the wall
+    }
+  }
+  // off-centre axis and random orientation: depth = max over corners of the radial excess
+  std::mt19937_64 rng(72);
+  const CylinderWall shifted{1.5, 0.3, -0.2};
+  for (int trial = 0; trial < 100; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Mat3 R = Q.toRotationMatrix();
+    const Vec3 c(uniform(rng, -0.6, 1.2), uniform(rng, -0.9, 0.5), uniform(rng, -1, 1));
+    double depth = -INFINITY;
+    for (int sx : {-1, 1})
+      for (int sy : {-1, 1})
+        for (int sz : {-1, 1}) {
+          const Vec3 x = c + R * Vec3(0.5 * sx, 0.5 * sy, 0.5 * sz);
+          depth = std::max(depth, std::hypot(x.x() - 0.3, x.y() + 0.2) - 1.5);
+        }
+    const ContactResult r = cylinderContact(placed(cube, c, Q), shifted);
+    EXPECT_NEAR(r.overlap, depth, 1e-12);
+    EXPECT_TRUE(r.normal.allFinite() && r.contactPoint.allFinite());
+    EXPECT_NEAR(r.normal.z(), 0.0, 1e-15);
+  }
+}
+
+}  // namespace
+}  // namespace idem::narrowphase
