@@ -39,6 +39,7 @@ class FixContactHistoryIdem : public Fix {
   void beginSweep() { ++sweep_; }
   /// The history values of the contact of local atom i with `partner`; with create, a new
   /// zeroed record is made when there is none. Returns nullptr if absent and !create.
+  /// Creating a record may move all records (storage grows): earlier pointers become invalid.
   double* find(int i, tagint partner, bool create);
   /// Erases the records of local atoms that find() did not visit since beginSweep().
   void endSweep();

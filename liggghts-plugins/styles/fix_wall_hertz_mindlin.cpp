@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -22,14 +23,15 @@ using idem::contact::TangentialHistory;
 using idem::contact::Vec3;
 
 namespace {
-constexpr const char* kStyle = "fix wall/hertz/mindlin";
 constexpr const char* kPrimitives = "xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY";
 Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
 }  // namespace
 
 FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  // (styleName() is not virtual yet inside a constructor: name both styles)
+  const char* style = strcmp(arg[2], "wall/polyhedron") ? "fix wall/hertz/mindlin" : "fix wall/polyhedron";
   auto fail = [&](const std::string& what) {
-    const std::string msg = std::string(kStyle) + ": " + what;
+    const std::string msg = std::string(style) + ": " + what;
     error->all(FLERR, msg.c_str());
   };
   if (narg < 5) fail(std::string("expected a wall primitive: ") + kPrimitives);
@@ -58,7 +60,7 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     fail(std::string("unknown wall primitive '") + prim + "'; accepted: " + kPrimitives);
   }
   while (iarg < narg) {
-    const int used = options_.parse(lmp, kStyle, narg, arg, iarg);
+    const int used = options_.parse(lmp, style, narg, arg, iarg);
     if (used) {
       iarg += used;
       continue;
@@ -86,16 +88,89 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       else
         fail(std::string("side '") + arg[iarg + 1] + "' is not accepted; use in or out");
       iarg += 2;
+    } else if (!strcmp(key, "servo")) {
+      if (primitive_ == Primitive::ZCylinder) fail("servo applies to planes only");
+      ++iarg;
+      parseServo(narg, arg, iarg);
+    } else if (!strcmp(key, "permeable")) {
+      if (iarg + 1 >= narg) fail("keyword permeable needs an OPENING (a length) or 'sealed'");
+      opening_ = strcmp(arg[iarg + 1], "sealed") ? force->numeric(FLERR, arg[iarg + 1]) : -1.0;
+      if (strcmp(arg[iarg + 1], "sealed") && !(opening_ > 0.0)) fail("permeable OPENING must be > 0");
+      if (primitive_ == Primitive::ZCylinder) fail("permeable applies to planes only");
+      iarg += 2;
     } else {
-      fail(std::string("unknown keyword '") + key + "'; accepted: material, velocity, side, " +
+      fail(std::string("unknown keyword '") + key +
+           "'; accepted: material, velocity, side, servo, permeable, " +
            idem::liggghts::HertzMindlinOptions::keywordList());
     }
   }
+  if (servo_ && velocity_[axis()] != 0.0)
+    fail("servo and a velocity along the wall normal exclude each other");
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
   extvector = 1;
 
+}
+
+void FixWallHertzMindlin::parseServo(int narg, char** arg, int& iarg) {
+  // servo force F gain G vmax V
+  auto fail = [&](const std::string& what) {
+    const std::string msg = std::string(styleName()) + ": servo: " + what;
+    error->all(FLERR, msg.c_str());
+  };
+  bool haveForce = false, haveGain = false, haveVmax = false;
+  while (iarg + 1 < narg) {
+    const char* key = arg[iarg];
+    if (!strcmp(key, "force")) {
+      servoTarget_ = force->numeric(FLERR, arg[iarg + 1]);
+      haveForce = true;
+    } else if (!strcmp(key, "gain")) {
+      servoGain_ = force->numeric(FLERR, arg[iarg + 1]);
+      haveGain = true;
+    } else if (!strcmp(key, "vmax")) {
+      servoVmax_ = force->numeric(FLERR, arg[iarg + 1]);
+      haveVmax = true;
+    } else {
+      break;
+    }
+    iarg += 2;
+  }
+  if (!haveForce || !haveGain || !haveVmax)
+    fail("expected 'servo force F gain G vmax V' (F: target force on the wall along +axis [N], "
+         "G [m/(N s)], V [m/s])");
+  if (!(servoGain_ > 0.0) || !(servoVmax_ > 0.0)) fail("gain and vmax must be > 0");
+  servo_ = true;
+}
+
+int FixWallHertzMindlin::axis() const {
+  return primitive_ == Primitive::XPlane ? 0 : primitive_ == Primitive::YPlane ? 1 : 2;
+}
+
+double FixWallHertzMindlin::planePosition() const {
+  return primitive_ == Primitive::ZCylinder ? position_ : position_ + displacement_[axis()];
+}
+
+int FixWallHertzMindlin::modify_param(int narg, char** arg) {
+  // fix_modify ID permeable OPENING | fix_modify ID permeable sealed
+  if (strcmp(arg[0], "permeable")) return 0;
+  if (narg < 2) error->all(FLERR, "fix_modify permeable needs an OPENING or 'sealed'");
+  if (primitive_ == Primitive::ZCylinder) error->all(FLERR, "fix_modify permeable: planes only");
+  opening_ = strcmp(arg[1], "sealed") ? force->numeric(FLERR, arg[1]) : -1.0;
+  if (strcmp(arg[1], "sealed") && !(opening_ > 0.0))
+    error->all(FLERR, "fix_modify permeable: OPENING must be > 0");
+  return 2;
+}
+
+double FixWallHertzMindlin::particleSize(int i) const { return 2.0 * atom->radius[i]; }
+
+bool FixWallHertzMindlin::contactOf(int i, const Vec3& point, const Vec3& normal,
+                                    idem::contact::Contact& contact) {
+  const BodyState body{vec(atom->x[i]), vec(atom->v[i]), vec(atom->omega[i]), atom->rmass[i]};
+  const auto c = idem::contact::sphereWallContact(body, atom->radius[i], point, normal, velocity_);
+  if (!c) return false;
+  contact = *c;
+  return true;
 }
 
 void FixWallHertzMindlin::post_create() {
@@ -119,14 +194,24 @@ void FixWallHertzMindlin::pre_delete(bool) {
 int FixWallHertzMindlin::setmask() { return INITIAL_INTEGRATE | POST_FORCE; }
 
 void FixWallHertzMindlin::init() {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "fix wall/hertz/mindlin requires atom_style sphere or granular");
-  materials_.read(lmp, kStyle, options_);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag) {
+    const std::string msg = std::string(styleName()) + " requires atom_style sphere or granular";
+    error->all(FLERR, msg.c_str());
+  }
+  materials_.read(lmp, styleName(), options_);
+  initGeometry();
 }
 
 void FixWallHertzMindlin::setup(int vflag) { post_force(vflag); }
 
-void FixWallHertzMindlin::initial_integrate(int) { displacement_ += velocity_ * update->dt; }
+void FixWallHertzMindlin::initial_integrate(int) {
+  if (servo_) {
+    // axial velocity from the force of the last step (globalForce_ is reduced every step)
+    const double v = servoGain_ * (globalForce_[axis()] - servoTarget_);
+    velocity_[axis()] = std::max(-servoVmax_, std::min(servoVmax_, v));
+  }
+  displacement_ += velocity_ * update->dt;
+}
 
 bool FixWallHertzMindlin::wallFrame(const Vec3& x, Vec3& point, Vec3& normal) const {
   switch (primitive_) {
@@ -157,12 +242,9 @@ bool FixWallHertzMindlin::wallFrame(const Vec3& x, Vec3& point, Vec3& normal) co
 
 void FixWallHertzMindlin::post_force(int) {
   double** x = atom->x;
-  double** v = atom->v;
   double** f = atom->f;
-  double** omega = atom->omega;
   double** torque = atom->torque;
   const double* radius = atom->radius;
-  const double* rmass = atom->rmass;
   const int* type = atom->type;
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -175,16 +257,18 @@ void FixWallHertzMindlin::post_force(int) {
     const Vec3 xi = vec(x[i]);
     Vec3 point, normal;
     if (!wallFrame(xi, point, normal)) continue;
-    const BodyState body{xi, vec(v[i]), vec(omega[i]), rmass[i]};
-    const auto contact = idem::contact::sphereWallContact(body, radius[i], point, normal, velocity_);
-    if (!contact) continue;
+    // first phase: the bounding sphere (quick reject), then the size filter, then the body
+    if ((xi - point).dot(normal) >= radius[i]) continue;
+    if (opening_ > 0.0 && particleSize(i) <= opening_) continue;
+    idem::contact::Contact contact;
+    if (!contactOf(i, point, normal, contact)) continue;
     double* record = history_->find(i, 0, true);
     const auto result = idem::contact::hertzMindlin(
-        contact->kinematics, materials_.pair(type[i], materialType_),
+        contact.kinematics, materials_.pair(type[i], materialType_),
         TangentialHistory::fromArray(record), dt);
     result.history.toArray(record);
     const Vec3 force = result.normalForce + result.tangentialForce;
-    const Vec3 moment = contact->leverI.cross(result.tangentialForce);
+    const Vec3 moment = contact.leverI.cross(force);  // whole force: see pair hertz/mindlin
     for (int d = 0; d < 3; ++d) {
       f[i][d] += force[d];
       torque[i][d] += moment[d];
@@ -192,6 +276,10 @@ void FixWallHertzMindlin::post_force(int) {
     }
   }
   history_->endSweep();
+  if (servo_) {  // the servo needs the total force every step
+    MPI_Allreduce(localForce_, globalForce_, 3, MPI_DOUBLE, MPI_SUM, world);
+    reducedStep_ = update->ntimestep;
+  }
 }
 
 double FixWallHertzMindlin::compute_vector(int n) {
@@ -201,3 +289,5 @@ double FixWallHertzMindlin::compute_vector(int n) {
   }
   return globalForce_[n];
 }
+
+// ---------------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include "fix.h"
 #include "hertz_mindlin_materials.h"
 #include "idem/contact/hertz_mindlin.h"
+#include "idem/contact/sphere_contact.h"
 
 namespace LAMMPS_NS {
 
@@ -15,7 +16,9 @@ class FixContactHistoryIdem;
 
 /// fix wall/hertz/mindlin: the Hertz–Mindlin–Deresiewicz law of pair hertz/mindlin between
 /// spheres and one rigid wall primitive (xplane, yplane, zplane, zcylinder inside/outside)
-/// with its own material type and an optional prescribed velocity.
+/// with its own material type, and a prescribed velocity or a servo to a target force; a plane
+/// can be a size-selective filter (permeable to particles not larger than an opening).
+/// The geometry layer is virtual (contactOf, particleSize): fix wall/polyhedron derives.
 /// Reference page: docs/fix_wall_hertz_mindlin.md.
 class FixWallHertzMindlin : public Fix {
  public:
@@ -28,12 +31,30 @@ class FixWallHertzMindlin : public Fix {
   void initial_integrate(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
+  int modify_param(int, char**) override;
 
- private:
+ protected:
   enum class Primitive { XPlane, YPlane, ZPlane, ZCylinder };
+  virtual const char* styleName() const { return "fix wall/hertz/mindlin"; }
+  virtual void initGeometry() {}
+  /// Contact of local atom i with the wall, whose surface point closest to the centre and
+  /// normal towards the particle are given; false if they do not touch.
+  virtual bool contactOf(int i, const idem::contact::Vec3& point, const idem::contact::Vec3& normal,
+                         idem::contact::Contact& contact);
+  /// Size compared with the opening of a permeable wall: the diameter of a sphere.
+  virtual double particleSize(int i) const;
   /// Closest wall point and normal towards the particle, for centre x.
   bool wallFrame(const idem::contact::Vec3& x, idem::contact::Vec3& point,
                  idem::contact::Vec3& normal) const;
+  Primitive primitive() const { return primitive_; }
+  /// Axis coordinate of the plane (moved), or the cylinder radius; cylinder axis (moved).
+  double planePosition() const;
+  const idem::contact::Vec3& wallVelocity() const { return velocity_; }
+  bool inside() const { return inside_; }
+
+ private:
+  void parseServo(int narg, char** arg, int& iarg);
+  int axis() const;  // 0, 1, 2 for x/y/zplane
 
   Primitive primitive_ = Primitive::ZPlane;
   double position_ = 0.0;            // plane coordinate, or cylinder radius
@@ -41,6 +62,11 @@ class FixWallHertzMindlin : public Fix {
   bool inside_ = true;               // cylinder side the particles are on
   int materialType_ = 1;
   idem::contact::Vec3 velocity_ = idem::contact::Vec3::Zero();
+  // servo: axial velocity = gain (F_axis - target), |.| <= vmax (planes only)
+  bool servo_ = false;
+  double servoTarget_ = 0.0, servoGain_ = 0.0, servoVmax_ = 0.0;
+  // size-selective filter: particles with particleSize() <= opening pass through
+  double opening_ = -1.0;  // < 0: sealed
   idem::contact::Vec3 displacement_ = idem::contact::Vec3::Zero();
   idem::liggghts::HertzMindlinOptions options_;
   idem::liggghts::HertzMindlinMaterials materials_;

@@ -196,6 +196,8 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       auto openRecords = [&]() {
         recordA = localA ? history_->find(a, tag[b], true) : nullptr;
         recordB = localB ? history_->find(b, tag[a], true) : nullptr;
+        // creating B's record may have grown the storage and moved A's: look it up again
+        if (recordA && recordB) recordA = history_->find(a, tag[b], false);
       };
       if (keepsGeometry) openRecords();
       double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + TangentialHistory::kSize : nullptr;

@@ -13,7 +13,10 @@ check() {  # check NAME CONDITION-COMMAND...
 }
 
 "$exe" -in "$here/in.clear" -log none > clear.out 2>&1
-check "banner names the styles" grep -q "^iDEM .* styles: pair hertz/mindlin, fix wall/hertz/mindlin" clear.out
+for style in "pair hertz/mindlin" "pair polyhedron/hertz/mindlin" "fix wall/hertz/mindlin" \
+             "fix wall/polyhedron" "fix polyhedron/shapes" "fix nve/polyhedron" "fix vtk/polyhedron"; do
+  check "banner names $style" grep -q "^iDEM [0-9.]* styles:.* $style[,]*" clear.out
+done
 check "two passes around clear" test "$(grep -c '^PASS' clear.out)" = 2
 # The sphere must have bounced off the floor (vz > 0) in both passes, with the same result.
 check "bounced in both passes, identically" \

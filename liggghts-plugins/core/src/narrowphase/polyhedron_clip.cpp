@@ -154,7 +154,15 @@ OverlapPolyhedron intersectPolyhedra(const Body& i, const Body& j, double scale)
   P.faces = worldFaces(i, Ri, 0);
   int hint = 0;
   const shape::ConvexPolyhedron& sj = *j.shape;
-  for (int f = 0; f < static_cast<int>(sj.faces().size()) && !P.faces.empty(); ++f) {
+  // Planes facing body i first: the first cut then leaves only the slice near the contact,
+  // and every later plane clips a handful of faces instead of all of body i.
+  const int nf = static_cast<int>(sj.faces().size());
+  std::vector<std::pair<double, int>> order(nf);
+  const Vec3 towardsI = i.pose.position - j.pose.position;
+  for (int f = 0; f < nf; ++f) order[f] = {-(Rj * sj.faceNormals()[f]).dot(towardsI), f};
+  std::sort(order.begin(), order.end());
+  for (int k = 0; k < nf && !P.faces.empty(); ++k) {
+    const int f = order[k].second;
     Plane pl;
     pl.m = Rj * sj.faceNormals()[f];
     pl.c = pl.m.dot(vertexWorld(j, Rj, sj.faces()[f][0]));

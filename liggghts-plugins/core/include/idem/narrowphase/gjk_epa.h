@@ -17,6 +17,8 @@
 //     Deviation: the depth reported is re-evaluated from the two support functions along the
 //     final normal, s_n = h_j(n) + h_i(-n), which is exact to rounding even for overlaps of
 //     1e-12 of the size, where the EPA face distance itself carries plane-fit rounding.
+//     When the result is Touching and GJK stopped within the tolerance of the origin, GJK's
+//     closest-point direction is reported (EPA's face through the origin is then arbitrary).
 //
 // Warm start: the caller keeps one SeparationCache per pair and passes it back each step; it
 // holds the last normal and the last support vertices (hill-climbing hints). With

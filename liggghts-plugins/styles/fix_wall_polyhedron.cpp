@@ -1,0 +1,70 @@
+#include "fix_wall_polyhedron.h"
+
+#include <cstring>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_polyhedron_shapes.h"
+#include "idem/narrowphase/narrowphase.h"
+#include "idem/narrowphase/walls.h"
+#include "idem/shape/particle_size.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+using idem::contact::BodyState;
+using idem::contact::Vec3;
+namespace np = idem::narrowphase;
+
+namespace {
+Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
+}  // namespace
+
+FixWallPolyhedron::FixWallPolyhedron(LAMMPS* lmp, int narg, char** arg)
+    : FixWallHertzMindlin(lmp, narg, arg) {
+  if (primitive() == Primitive::ZCylinder && !inside())
+    error->all(FLERR, "fix wall/polyhedron: zcylinder side out is not implemented for polyhedra; "
+                      "use side in");
+}
+
+void FixWallPolyhedron::initGeometry() {
+  shapes_ = nullptr;
+  for (int i = 0; i < modify->nfix; ++i)
+    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
+      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
+  if (!shapes_) error->all(FLERR, "fix wall/polyhedron needs a fix polyhedron/shapes");
+}
+
+bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
+                                  idem::contact::Contact& contact) {
+  if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::contactOf(i, point, normal, contact);
+  np::Body body;
+  body.shape = &shapes_->scaledShape(i);
+  const double* q = shapes_->quaternion(i);
+  body.pose.position = vec(atom->x[i]);
+  body.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
+  np::ContactResult result;
+  if (primitive() == Primitive::ZCylinder) {
+    np::CylinderWall wall;
+    wall.radius = planePosition();
+    wall.centreX = point[0] + planePosition() * normal[0];  // the axis: point + R (inward normal)
+    wall.centreY = point[1] + planePosition() * normal[1];
+    result = np::cylinderContact(body, wall);
+  } else {
+    result = np::planeContact(body, np::PlaneWall{point, normal});
+  }
+  if (!result.colliding()) return false;
+  const BodyState state{vec(atom->x[i]), vec(atom->v[i]), vec(atom->omega[i]), atom->rmass[i]};
+  const auto c = np::makeWallContact(result, state, shapes_->equivalentDiameter(i), wallVelocity());
+  if (!c) return false;
+  contact = *c;
+  return true;
+}
+
+double FixWallPolyhedron::particleSize(int i) const {
+  if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::particleSize(i);
+  const int t = shapes_->templateOf(i);
+  if (templateSieve_.size() < static_cast<size_t>(shapes_->templateCount()))
+    templateSieve_.assign(shapes_->templateCount(), -1.0);
+  if (templateSieve_[t] < 0.0) templateSieve_[t] = idem::shape::squareSieveSize(shapes_->unitShape(t));
+  return templateSieve_[t] * shapes_->equivalentDiameter(i);
+}

@@ -1,0 +1,40 @@
+#ifdef FIX_CLASS
+// Registered by style_registry.cpp as "wall/polyhedron".
+#else
+
+#ifndef LMP_FIX_WALL_POLYHEDRON_H
+#define LMP_FIX_WALL_POLYHEDRON_H
+
+#include <vector>
+
+#include "fix_wall_hertz_mindlin.h"
+
+namespace LAMMPS_NS {
+
+class FixPolyhedronShapes;
+
+/// fix wall/polyhedron: fix wall/hertz/mindlin for convex polyhedra (and spheres among them):
+/// the same primitives, material, velocity, servo and size-selective filter; the contact of a
+/// polyhedron is its true one (idem::narrowphase planeContact / cylinderContact), its size
+/// for the filter the side of the smallest square channel it passes (the seed paper's particle
+/// size, Fig. 3a). Reference page: docs/fix_wall_polyhedron.md.
+class FixWallPolyhedron : public FixWallHertzMindlin {
+ public:
+  FixWallPolyhedron(class LAMMPS* lmp, int narg, char** arg);
+
+ protected:
+  const char* styleName() const override { return "fix wall/polyhedron"; }
+  void initGeometry() override;
+  bool contactOf(int i, const idem::contact::Vec3& point, const idem::contact::Vec3& normal,
+                 idem::contact::Contact& contact) override;
+  double particleSize(int i) const override;
+
+ private:
+  FixPolyhedronShapes* shapes_ = nullptr;
+  mutable std::vector<double> templateSieve_;  // square-channel size of each unit template
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
