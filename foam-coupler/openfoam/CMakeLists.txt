@@ -61,7 +61,18 @@ file(GLOB_RECURSE IDEM_COUPLING_MODEL_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/couplingModels/*.C)
 add_library(idemCouplingModels SHARED ${IDEM_COUPLING_MODEL_SOURCES})
 idem_foam_target(idemCouplingModels)
-file(GLOB _idem_cm_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/couplingModels/*)
+# The iDEM model includes the exchange library's C++17 headers (std::optional); v1912's
+# headers compile as C++17 too (PLATFORM.md).
+set_target_properties(idemCouplingModels PROPERTIES CXX_STANDARD 17)
+target_link_libraries(idemCouplingModels PRIVATE idem_exchange)
+# Every folder holding a model header (models and their sub-models, one folder each)
+file(GLOB_RECURSE _idem_cm_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/couplingModels/*.H)
+set(_idem_cm_dirs "")
+foreach(h ${_idem_cm_headers})
+  get_filename_component(d ${h} DIRECTORY)
+  list(APPEND _idem_cm_dirs ${d})
+endforeach()
+list(REMOVE_DUPLICATES _idem_cm_dirs)
 target_include_directories(idemCouplingModels PUBLIC ${_idem_cm_dirs})
 
 # --- The solver ---------------------------------------------------------------------------

@@ -4,10 +4,12 @@
 #include <string>
 
 #include "fix_contact_history_idem.h"
+#include "fix_couple_foam.h"
 #include "fix_nve_polyhedron.h"
 #include "fix_polyhedron_shapes.h"
 #include "fix_vtk_polyhedron.h"
 #include "fix_wall_hertz_mindlin.h"
+#include "fix_wall_polyhedron.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -77,10 +79,12 @@ const PairEntry kPairs[] = {
 };
 const FixEntry kFixes[] = {
     {"wall/hertz/mindlin", &createFix<FixWallHertzMindlin>},
+    {"wall/polyhedron", &createFix<FixWallPolyhedron>},
     {"contacthistory/idem", &createFix<FixContactHistoryIdem>},
     {"polyhedron/shapes", &createFix<FixPolyhedronShapes>},
     {"nve/polyhedron", &createFix<FixNVEPolyhedron>},
     {"vtk/polyhedron", &createFix<FixVtkPolyhedron>},
+    {"couple/foam", &createFix<FixCoupleFoam>},
 };
 
 }  // namespace

@@ -218,6 +218,15 @@ SegmentStatus inspectSegment(const std::string& name) {
   return describe(name, peek);
 }
 
+std::optional<FieldSet> offeredFields(const std::string& name) {
+  validateName(name);
+  HeaderPeek peek(name);
+  const SegmentHeader* header = peek.header();
+  if (header == nullptr) return std::nullopt;
+  if (describe(name, peek).stale) return std::nullopt;
+  return FieldSet::fromMask(header->fieldMask);
+}
+
 bool removeSegment(const std::string& name) {
   validateName(name);
   return shm_unlink(name.c_str()) == 0;

@@ -163,6 +163,12 @@ struct SegmentStatus {
 /// Inspects segment `name`.
 SegmentStatus inspectSegment(const std::string& name);
 
+/// The field set offered by segment `name` if it exists, has this build's layout version and
+/// belongs to a live run (not stale); nullopt otherwise. Lets a side that only needs some
+/// fields (the CFD side: what its models read) open a segment whose creator chose the set:
+/// wait for offeredFields(), check it contains what is needed, then open(name, who, *offered).
+std::optional<FieldSet> offeredFields(const std::string& name);
+
 /// Unlinks segment `name` unconditionally; true if it existed. The launcher calls it after
 /// both processes ended, whatever happened to them.
 bool removeSegment(const std::string& name);

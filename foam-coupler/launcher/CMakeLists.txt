@@ -1,0 +1,6 @@
+# idem-segment: name/inspect/remove exchange segments (the launcher's cleanup). idem-run: the
+# launcher of a coupled run (docs/idem-run.md). Both installed to <prefix>/bin.
+add_executable(idem-segment idem_segment.cpp)
+target_link_libraries(idem-segment PRIVATE idem_exchange)
+install(TARGETS idem-segment RUNTIME DESTINATION bin)
+install(PROGRAMS idem-run DESTINATION bin)

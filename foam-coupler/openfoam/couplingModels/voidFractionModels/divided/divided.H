@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+    iDEM - polyhedral particles for LIGGGHTS 3.8 coupled to OpenFOAM v1912
+
+Class
+    Foam::idem::voidFractionModels::divided
+
+Description
+    The particle volume is spread over the cells that its sphere overlaps, by
+    sub-sampling: 'samples' points of equal volume share fill a ball of radius
+    radiusFactor x d/2 around the centre (shell radii r_k = ((k + 1/2)/N)^(1/3),
+    directions on a Fibonacci spiral, so every point stands for the same volume);
+    each point gives 1/N of the volume to the cell it lies in. Points outside
+    this processor's cells give their share to the centre cell, so the volume
+    is conserved. With radiusFactor 1 the ball is the equivalent sphere (a
+    polyhedron's bounding sphere is not sent; radiusFactor = bounding/equivalent
+    radius approximates it).
+
+Usage
+    \verbatim
+        voidFractionModel
+        {
+            type     divided;
+            dividedCoeffs { samples 64; radiusFactor 1; }
+        }
+    \endverbatim
+
+    \table
+        Property     | Description                         | Type   | Required | Default
+        samples      | sub-sampling points per particle    | label  | no  | 64
+        radiusFactor | ball radius / equivalent radius     | scalar | no  | 1
+    \endtable
+
+SourceFiles
+    divided.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef idem_voidFractionModels_divided_H
+#define idem_voidFractionModels_divided_H
+
+#include "voidFractionModel.H"
+
+namespace Foam
+{
+namespace idem
+{
+namespace voidFractionModels
+{
+
+class divided
+:
+    public voidFractionModel
+{
+    //- Sample points in the unit ball, equal volume each
+    List<vector> unitPoints_;
+
+    //- Ball radius over the equivalent radius
+    scalar radiusFactor_;
+
+public:
+
+    TypeName("divided");
+
+    divided(const dictionary& dict, const fvMesh& mesh);
+
+    virtual ~divided() = default;
+
+    virtual void shares
+    (
+        const point& x, const scalar d, const label centreCell,
+        const meshSearch& search, DynamicList<cellWeight>& out
+    ) const;
+};
+
+} // End namespace voidFractionModels
+} // End namespace idem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,377 @@
+#include "fix_couple_foam.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_polyhedron_shapes.h"
+#include "idem/exchange/shared_memory_channel.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+namespace ex = idem::exchange;
+
+namespace {
+
+constexpr const char* kStyle = "fix couple/foam";
+constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1)
+constexpr double kPi = 3.14159265358979323846;
+
+bool isKeyword(const char* word) {
+  static const char* const keys[] = {"segment", "every",  "fields", "implicit",
+                                     "timeout", "attach", "shapes"};
+  for (const char* k : keys)
+    if (std::strcmp(word, k) == 0) return true;
+  return false;
+}
+
+std::string validFieldNames() {
+  std::string names;
+  for (int i = 1; i < ex::kFieldCount; ++i) {
+    names += (i > 1 ? " " : "");
+    names += ex::traits(static_cast<ex::Field>(i)).name;
+  }
+  return names;
+}
+
+}  // namespace
+
+FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  auto fail = [&](const std::string& msg) {
+    const std::string text = std::string(kStyle) + ": " + msg;
+    error->all(FLERR, text.c_str());
+  };
+  auto number = [&](const char* key, const char* value, bool integer) {
+    char* end = nullptr;
+    const double v = std::strtod(value, &end);
+    if (end == value || *end != '\0' || !(v > 0) || (integer && v != std::floor(v)))
+      fail(std::string("'") + key + " " + value + "' must be a positive " +
+           (integer ? "integer" : "number"));
+    return v;
+  };
+
+  for (int iarg = 3; iarg < narg;) {
+    const char* key = arg[iarg];
+    if (!isKeyword(key))
+      fail(std::string("unknown keyword '") + key +
+           "'; valid: segment NAME, every N, fields F ..., implicit yes|no, timeout S, "
+           "attach S, shapes FILE");
+    if (std::strcmp(key, "fields") == 0) {
+      ++iarg;
+      fieldsGiven_ = true;
+      fields_ = ex::FieldSet{};
+      int count = 0;
+      for (; iarg < narg && !isKeyword(arg[iarg]); ++iarg, ++count) {
+        bool found = false;
+        for (int i = 1; i < ex::kFieldCount; ++i) {
+          const auto f = static_cast<ex::Field>(i);
+          if (std::strcmp(arg[iarg], ex::traits(f).name) == 0) {
+            fields_ = fields_.with(f);
+            found = true;
+          }
+        }
+        if (!found)
+          fail(std::string("'fields ") + arg[iarg] + "' is not a field; valid: " +
+               validFieldNames());
+      }
+      if (count == 0) fail("'fields' needs at least one field; valid: " + validFieldNames());
+      continue;
+    }
+    if (iarg + 1 >= narg) fail(std::string("keyword '") + key + "' needs a value");
+    const char* value = arg[iarg + 1];
+    if (std::strcmp(key, "segment") == 0) {
+      segment_ = value;
+      if (segment_.size() < 2 || segment_[0] != '/' ||
+          segment_.find('/', 1) != std::string::npos || segment_.size() > 250)
+        fail("'segment " + segment_ +
+             "' is not a POSIX shared-memory name: one leading '/', no other '/', at most 250 "
+             "characters (idem-run passes the right one as ${segment})");
+    } else if (std::strcmp(key, "every") == 0) {
+      every_ = static_cast<int>(number(key, value, true));
+    } else if (std::strcmp(key, "implicit") == 0) {
+      if (std::strcmp(value, "yes") == 0)
+        implicit_ = true;
+      else if (std::strcmp(value, "no") == 0)
+        implicit_ = false;
+      else
+        fail(std::string("'implicit ") + value + "': valid values are yes and no");
+    } else if (std::strcmp(key, "timeout") == 0) {
+      stallTimeout_ = number(key, value, false);
+    } else if (std::strcmp(key, "attach") == 0) {
+      attachTimeout_ = number(key, value, false);
+    } else if (std::strcmp(key, "shapes") == 0) {
+      shapesFile_ = value;
+    }
+    iarg += 2;
+  }
+  if (segment_.empty())
+    fail("keyword 'segment NAME' is required (the CFD side's segment, e.g. "
+         "'segment ${segment}' with idem-run, or 'idem-segment name CFD_CASE')");
+  if (atom->tag_enable == 0) fail("atoms need IDs (atom_modify id yes)");
+
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  peratom_flag = 1;
+  size_peratom_cols = kPerAtomColumns;
+  peratom_freq = 1;
+}
+
+FixCoupleFoam::~FixCoupleFoam() {
+  if (channel_) {
+    try {
+      channel_->finish();
+    } catch (...) {
+    }
+    channel_.reset();
+  }
+  memory->destroy(perAtom_);
+}
+
+int FixCoupleFoam::setmask() { return FixConst::POST_FORCE; }
+
+void FixCoupleFoam::init() {
+  shapes_ = nullptr;
+  for (int i = 0; i < modify->nfix; ++i)
+    if (std::strcmp(modify->fix[i]->style, "polyhedron/shapes") == 0)
+      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
+
+  if (!fieldsGiven_) {
+    fields_ = ex::FieldSet{ex::Field::Position, ex::Field::Velocity, ex::Field::Volume,
+                           ex::Field::EquivalentDiameter, ex::Field::FluidForce};
+    if (shapes_) fields_ = fields_.with(ex::Field::Orientation).with(ex::Field::ShapeId);
+    if (implicit_)
+      fields_ = fields_.with(ex::Field::ExchangeCoefficient).with(ex::Field::FluidVelocity);
+  }
+  if (!fields_.contains(ex::Field::FluidForce))
+    error->all(FLERR, "fix couple/foam: 'fields' must contain fluidForce");
+  if (implicit_ && !(fields_.contains(ex::Field::ExchangeCoefficient) &&
+                     fields_.contains(ex::Field::FluidVelocity)))
+    error->all(FLERR,
+               "fix couple/foam: 'implicit yes' needs the fields exchangeCoefficient and "
+               "fluidVelocity");
+  if (!shapesFile_.empty() && !shapes_)
+    error->all(FLERR, "fix couple/foam: 'shapes FILE' needs a fix polyhedron/shapes");
+  if (shapes_ && !shapesFile_.empty()) writeShapes();
+}
+
+void FixCoupleFoam::writeShapes() {
+  if (comm->me != 0) return;
+  std::ofstream out(shapesFile_);
+  if (!out) {
+    const std::string msg = "fix couple/foam: cannot write 'shapes " + shapesFile_ + "'";
+    error->one(FLERR, msg.c_str());
+  }
+  // Face area vectors n_f A_f of each unit template (equivalent diameter 1, body frame): what
+  // the CFD side needs for A'(d) = 1/2 sum |a_f . d| (eq. 17).
+  out << "iDEM-shapes 1\ntemplates " << shapes_->templateCount() << "\n"
+      << std::setprecision(17);
+  for (int t = 0; t < shapes_->templateCount(); ++t) {
+    const auto& shape = shapes_->unitShape(t);
+    std::string name = shapes_->templateName(t);
+    for (char& c : name)
+      if (c == ' ' || c == '\t') c = '_';
+    out << "template " << t << " " << (name.empty() ? "unnamed" : name) << " "
+        << shape.faceAreas().size() << "\n";
+    for (std::size_t f = 0; f < shape.faceAreas().size(); ++f) {
+      const auto& n = shape.faceNormals()[f];
+      const double a = shape.faceAreas()[f];
+      out << n.x() * a << " " << n.y() * a << " " << n.z() * a << "\n";
+    }
+  }
+}
+
+void FixCoupleFoam::setup(int vflag) {
+  if (lastExchange_ < 0) {
+    firstStep_ = update->ntimestep;
+  }
+  post_force(vflag);
+}
+
+void FixCoupleFoam::stop(const std::string& why) {
+  if (channel_) {
+    try {
+      channel_->fail(why);
+    } catch (...) {
+    }
+    channel_.reset();  // removes the segment
+  }
+  const std::string text = std::string(kStyle) + ": " + why;
+  error->all(FLERR, text.c_str());
+  std::abort();
+}
+
+void FixCoupleFoam::exchange() {
+  const bigint step = update->ntimestep;
+  const ex::StepStamp stamp{static_cast<std::int64_t>(step), update->get_cur_time()};
+  const std::string at = " at DEM step " + std::to_string(step);
+  const int nlocal = atom->nlocal;
+  const int* tag = atom->tag;
+  const int* mask = atom->mask;
+
+  int localMax = 0;
+  for (int i = 0; i < nlocal; ++i) localMax = std::max(localMax, tag[i]);
+  int maxTag = 0;
+  MPI_Allreduce(&localMax, &maxTag, 1, MPI_INT, MPI_MAX, world);
+
+  try {
+    if (!channel_) {
+      ex::ChannelOptions options;
+      options.stallTimeout = std::chrono::milliseconds(static_cast<long>(1000 * stallTimeout_));
+      options.attachTimeout =
+          std::chrono::milliseconds(static_cast<long>(1000 * attachTimeout_));
+      const ex::Participant who{ex::Side::Dem, comm->me, comm->nprocs};
+      if (comm->me == 0) {
+        channel_ = ex::SharedMemoryChannel::create(segment_, who, fields_,
+                                                   std::max(maxTag, 1), options);
+        if (screen)
+          std::fprintf(screen, "%s: created segment %s carrying %s%s\n", kStyle,
+                       segment_.c_str(), fields_.toString().c_str(),
+                       channel_->replacedStaleSegment().empty()
+                           ? ""
+                           : (" (replaced " + channel_->replacedStaleSegment() + ")").c_str());
+      }
+      MPI_Barrier(world);
+      if (comm->me != 0) channel_ = ex::SharedMemoryChannel::open(segment_, who, fields_, options);
+    }
+
+    channel_->beginWrite(stamp, maxTag);
+    const ex::Presence presence = channel_->presence();
+    const auto pos = channel_->array<ex::Field::Position>();
+    const double* const* x = atom->x;
+    const double* const* v = atom->v;
+    const double* radius = atom->radius;
+    ex::ParticleArray<ex::Vec3> vel;
+    ex::ParticleArray<double> vol, deq;
+    ex::ParticleArray<ex::Quat> quat;
+    ex::ParticleArray<std::int32_t> shapeId, type;
+    if (fields_.contains(ex::Field::Velocity)) vel = channel_->array<ex::Field::Velocity>();
+    if (fields_.contains(ex::Field::Volume)) vol = channel_->array<ex::Field::Volume>();
+    if (fields_.contains(ex::Field::EquivalentDiameter))
+      deq = channel_->array<ex::Field::EquivalentDiameter>();
+    if (fields_.contains(ex::Field::Orientation)) quat = channel_->array<ex::Field::Orientation>();
+    if (fields_.contains(ex::Field::ShapeId)) shapeId = channel_->array<ex::Field::ShapeId>();
+    if (fields_.contains(ex::Field::Type)) type = channel_->array<ex::Field::Type>();
+    if (shapes_) shapes_->adoptNewAtoms();
+
+    std::int64_t written = 0;
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      const ex::AtomTag t = tag[i];
+      presence.mark(t);
+      ++written;
+      if (!pos.empty()) pos[t] = ex::Vec3{x[i][0], x[i][1], x[i][2]};
+      if (!vel.empty()) vel[t] = ex::Vec3{v[i][0], v[i][1], v[i][2]};
+      const bool poly = shapes_ && shapes_->isPolyhedron(i);
+      // the equivalent diameter L of a polyhedron is that of the sphere of equal volume
+      const double L = poly ? shapes_->equivalentDiameter(i) : 2.0 * radius[i];
+      if (!vol.empty()) vol[t] = kPi / 6.0 * L * L * L;
+      if (!deq.empty()) deq[t] = L;
+      if (!quat.empty()) {
+        if (poly) {
+          const double* q = shapes_->quaternion(i);
+          quat[t] = ex::Quat{q[0], q[1], q[2], q[3]};
+        } else {
+          quat[t] = ex::Quat{};
+        }
+      }
+      if (!shapeId.empty()) shapeId[t] = poly ? shapes_->templateOf(i) : -1;
+      if (!type.empty()) type[t] = atom->type[i];
+    }
+    channel_->endWrite(written);
+
+    const std::optional<ex::StepStamp> cfd = channel_->awaitPeer();
+    if (!cfd) {
+      coupled_ = false;
+      if (comm->me == 0)
+        error->warning(FLERR, ("fix couple/foam: the CFD side finished" + at +
+                               "; the DEM run continues without fluid forces")
+                                  .c_str());
+    }
+  } catch (const ex::PeerFailure& e) {
+    stop(std::string(e.what()) + at);
+  } catch (const std::exception& e) {
+    stop(std::string(e.what()) + at);
+  }
+  lastExchange_ = step;
+}
+
+void FixCoupleFoam::applyForces() {
+  const int nlocal = atom->nlocal;
+  if (nlocal > nmax_) {
+    nmax_ = atom->nmax;
+    memory->grow(perAtom_, nmax_, kPerAtomColumns, "couple/foam:perAtom");
+    array_atom = perAtom_;
+  }
+  localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
+  const int* tag = atom->tag;
+  const int* mask = atom->mask;
+  double** f = atom->f;
+  const double* const* v = atom->v;
+
+  const bool live = coupled_ && channel_;
+  ex::Presence presence;
+  ex::ParticleArray<ex::Vec3> force, uf;
+  ex::ParticleArray<double> K;
+  if (live) {
+    presence = channel_->presence();
+    force = channel_->array<ex::Field::FluidForce>();
+    if (implicit_) {
+      K = channel_->array<ex::Field::ExchangeCoefficient>();
+      uf = channel_->array<ex::Field::FluidVelocity>();
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    double* out = perAtom_[i];
+    for (int k = 0; k < kPerAtomColumns; ++k) out[k] = 0.0;
+    if (!live || !(mask[i] & groupbit) || !presence.contains(tag[i])) continue;
+    const ex::AtomTag t = tag[i];
+    double F[3] = {force[t].x, force[t].y, force[t].z};
+    if (implicit_) {
+      // implicit drag re-evaluated with this step's particle velocity: F_D = K (u_f - v_p)
+      const double u[3] = {uf[t].x, uf[t].y, uf[t].z};
+      for (int k = 0; k < 3; ++k) F[k] += K[t] * (u[k] - v[i][k]);
+      out[3] = u[0];
+      out[4] = u[1];
+      out[5] = u[2];
+      out[6] = K[t];
+    }
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += F[k];
+      out[k] = F[k];
+      localForce_[k] += F[k];
+    }
+  }
+}
+
+void FixCoupleFoam::post_force(int) {
+  const bigint step = update->ntimestep;
+  if (channel_) channel_->beat();
+  if (coupled_ && step != lastExchange_ && (step - firstStep_) % every_ == 0) exchange();
+  applyForces();
+}
+
+double FixCoupleFoam::compute_vector(int n) {
+  if (reducedStep_ != update->ntimestep) {
+    MPI_Allreduce(localForce_, globalForce_, 3, MPI_DOUBLE, MPI_SUM, world);
+    reducedStep_ = update->ntimestep;
+  }
+  return globalForce_[n];
+}
+
+double FixCoupleFoam::memory_usage() {
+  return static_cast<double>(nmax_) * kPerAtomColumns * sizeof(double);
+}

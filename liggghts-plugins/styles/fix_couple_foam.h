@@ -1,0 +1,73 @@
+#ifdef FIX_CLASS
+// Registered by style_registry.cpp as "couple/foam".
+#else
+
+#ifndef LMP_FIX_COUPLE_FOAM_H
+#define LMP_FIX_COUPLE_FOAM_H
+
+#include <memory>
+#include <string>
+
+#include "fix.h"
+#include "idem/exchange/fields.h"
+
+namespace idem::exchange {
+class SharedMemoryChannel;
+}
+
+namespace LAMMPS_NS {
+
+class FixPolyhedronShapes;
+
+/// fix couple/foam: the DEM side of the CFD-iDEM coupling (seed paper sect. 2.4) with idemFoam's
+/// iDEM coupling model, through the shared-memory exchange (foam-coupler/exchange).
+///
+/// Every `every` DEM steps (one CFD step) each rank writes its own atoms of the group into the
+/// segment, indexed by atom tag (no gather), and waits (bounded) for the fluid forces. On every
+/// DEM step it adds them to the atoms: explicit coupling F = fluidForce; implicit coupling
+/// F = K (u_f - v_p) + fluidForce, re-evaluated each step with the current velocity. The forces
+/// are read in place from the segment by tag, so nothing migrates with the atoms.
+/// Reference page: docs/fix_couple_foam.md.
+class FixCoupleFoam : public Fix {
+ public:
+  FixCoupleFoam(class LAMMPS*, int, char**);
+  ~FixCoupleFoam() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  double memory_usage() override;
+
+ private:
+  void exchange();
+  void applyForces();
+  void writeShapes();
+  [[noreturn]] void stop(const std::string& why);
+
+  std::string segment_;
+  int every_ = 1;
+  bool implicit_ = false;
+  bool fieldsGiven_ = false;
+  idem::exchange::FieldSet fields_;
+  double stallTimeout_ = 10.0;
+  double attachTimeout_ = 60.0;
+  std::string shapesFile_;
+  FixPolyhedronShapes* shapes_ = nullptr;
+
+  std::unique_ptr<idem::exchange::SharedMemoryChannel> channel_;
+  bool coupled_ = true;       // false once the CFD side finished
+  bigint firstStep_ = -1;     // DEM step of the first exchange
+  bigint lastExchange_ = -1;  // DEM step of the latest exchange
+
+  int nmax_ = 0;
+  double** perAtom_ = nullptr;  // fluid force (3), u_f (3), K (1) of the latest step
+  double localForce_[3] = {0.0, 0.0, 0.0};
+  double globalForce_[3] = {0.0, 0.0, 0.0};
+  bigint reducedStep_ = -1;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
