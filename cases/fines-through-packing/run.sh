@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs the fines-through-packing scene; output (log, VTK) in ./output beside this script,
-# or in the folder given as the first argument. Extra arguments go to liggghts-idem
-# (e.g. -var NFINE 2000). Set NP=2 to run on two MPI ranks.
+# Runs the fines-through-packing scene twice, with spheres and with polyhedra of the paper's
+# family (aspect ratio AR, default 1.0), and prints both summaries. Output (logs, VTK) in
+# ./output beside this script, or in the folder given as the first argument. Extra arguments go
+# to liggghts-idem (e.g. -var NFINE 1000). NP=2 runs two MPI ranks; SHAPES="sphere" runs one.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 out="${1:-$here/output}"; shift || true
@@ -12,6 +13,12 @@ if [[ "${NP:-1}" != 1 ]]; then
   launch=(mpirun --allow-run-as-root --oversubscribe -np "$NP")
 fi
 cd "$out"
-"${launch[@]}" "$exe" -in "$here/in.fines" -var OUT "$out/vtk" -log "$out/log.liggghts" "$@" > "$out/screen.txt" 2>&1 \
-  || { tail -20 "$out/screen.txt"; echo "fines-through-packing: liggghts-idem failed (log: $out/screen.txt)" >&2; exit 1; }
-grep '^SUMMARY' "$out/screen.txt"
+for shape in ${SHAPES:-sphere polyhedron}; do
+  mkdir -p "$out/$shape"
+  start=$(date +%s)
+  "${launch[@]}" "$exe" -in "$here/in.fines" -var CASE "$here" -var SHAPE "$shape" \
+      -var AR "${AR:-1.0}" -var OUT "$out/$shape/vtk" -log "$out/$shape/log.liggghts" "$@" \
+      > "$out/$shape/screen.txt" 2>&1 \
+    || { tail -20 "$out/$shape/screen.txt"; echo "fines-through-packing: liggghts-idem failed for $shape (log: $out/$shape/screen.txt)" >&2; exit 1; }
+  echo "$(grep '^SUMMARY' "$out/$shape/screen.txt") wall_time=$(( $(date +%s) - start )) s"
+done

@@ -15,6 +15,8 @@
 #include "idem/rigid/rigid_body.h"
 #include "idem/shape/generators.h"
 #include "idem/shape/mesh_io.h"
+#include "input.h"
+#include "variable.h"
 #include "memory.h"
 
 using namespace LAMMPS_NS;
@@ -152,6 +154,17 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
   comm->maxexchange_fix = std::max(comm->maxexchange_fix, kExchangeValues);
 
+  // Scripts size polyhedra by their bounding radius (what LIGGGHTS's radius means here): offer
+  // the ratio bounding/equivalent radius per type as an equal-style variable
+  // idem_bounding_ratio_T, so a grading of equivalent diameters converts in the script.
+  for (int t = 1; t <= atom->ntypes; ++t) {
+    if (typeTemplate_[t] < 0) continue;
+    const std::string name = "idem_bounding_ratio_" + std::to_string(t);
+    char value[64];
+    snprintf(value, sizeof(value), "%.17g", 2.0 * templates_[typeTemplate_[t]]->boundingRadius());
+    char* varg[3] = {const_cast<char*>(name.c_str()), const_cast<char*>("equal"), value};
+    input->variable->set(3, varg);
+  }
   if (comm->me == 0 && screen)
     for (size_t t = 0; t < templates_.size(); ++t)
       fprintf(screen, "%s: template %zu '%s': %zu vertices, %zu faces, bounding/equivalent radius %.4f\n",
