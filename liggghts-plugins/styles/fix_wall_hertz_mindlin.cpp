@@ -251,9 +251,13 @@ void FixWallHertzMindlin::post_force(int) {
   const double dt = update->dt;
   localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
 
+  const bool plane = primitive_ != Primitive::ZCylinder;
+  const int planeAxis = plane ? axis() : 0;
+  const double planeAt = plane ? planePosition() : 0.0;
   history_->beginSweep();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
+    if (plane && std::abs(x[i][planeAxis] - planeAt) >= radius[i]) continue;  // cheap reject
     const Vec3 xi = vec(x[i]);
     Vec3 point, normal;
     if (!wallFrame(xi, point, normal)) continue;

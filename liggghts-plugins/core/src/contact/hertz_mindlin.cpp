@@ -135,20 +135,18 @@ namespace {
 /// Masing branch of Mindlin–Deresiewicz in closed form (displacement form of eq. 11-12):
 /// starting at normalised force `f` (= q / mu P) on a branch of size `scale` (1 for the virgin
 /// curve, 2 for unloading/reloading, Masing's rule) from its origin `f0`, advance the branch by
-/// a displacement `advance` >= 0 (normalised by s_tau,max). Returns the new normalised force,
-/// and sets `slipped` when the branch is exhausted (gross sliding).
-double advanceBranch(double f, double f0, double scale, double advance, bool& slipped) {
+/// a displacement `advance` >= 0 (normalised by s_tau,max). Returns the new normalised force;
+/// sets `theta`, the tangent-stiffness factor (1 - used)^{1/3} at the start of the step
+/// (Thornton 1991), and `slipped` when the branch is exhausted (gross sliding).
+double advanceBranch(double f, double f0, double scale, double advance, double& theta,
+                     bool& slipped) {
   // virgin: f - f0 = scale (1 - zeta^{3/2}) with zeta = 1 - s/(scale s_max)   (eq. 11-12)
   const double used = std::clamp((f - f0) / scale, 0.0, 1.0);
-  const double zeta = std::cbrt((1.0 - used) * (1.0 - used)) - advance / scale;  // (1-used)^{2/3}
+  theta = std::cbrt(1.0 - used);                        // one cube root serves both
+  const double zeta = theta * theta - advance / scale;  // (1 - used)^{2/3} - advance
   slipped = zeta <= 0.0;
   const double z = std::max(zeta, 0.0);
   return f0 + scale * (1.0 - z * std::sqrt(z));
-}
-
-/// Tangent stiffness factor theta = (1 - used)^{1/3} of the current branch (Thornton 1991).
-double tangentFactor(double f, double f0, double scale) {
-  return std::cbrt(std::clamp(1.0 - (f - f0) / scale, 0.0, 1.0));
 }
 
 }  // namespace
@@ -210,8 +208,7 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
     case TangentialHistory::VirginLoading:
     case TangentialHistory::Sliding:
       if (along >= 0.0) {
-        theta = tangentFactor(f, 0.0, 1.0);
-        f = advanceBranch(f, 0.0, 1.0, along, slipped);
+        f = advanceBranch(f, 0.0, 1.0, along, theta, slipped);
         h.state = TangentialHistory::VirginLoading;
         break;
       }
@@ -221,8 +218,7 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
     case TangentialHistory::Unloading:
       if (along <= 0.0) {
         // unloading branch from +tau1 downwards: mirror it so that it advances upwards
-        theta = tangentFactor(-f, -h.turningForce, 2.0);
-        f = -advanceBranch(-f, -h.turningForce, 2.0, -along, slipped);
+        f = -advanceBranch(-f, -h.turningForce, 2.0, -along, theta, slipped);
         if (f <= -h.turningForce) {  // past the mirror point: virgin curve in the -axis direction
           h.state = TangentialHistory::VirginLoading;
           axis = -axis;
@@ -235,16 +231,14 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
       [[fallthrough]];
     case TangentialHistory::Reloading:
       if (along >= 0.0) {
-        theta = tangentFactor(f, h.reversalForce, 2.0);
-        f = advanceBranch(f, h.reversalForce, 2.0, along, slipped);
+        f = advanceBranch(f, h.reversalForce, 2.0, along, theta, slipped);
         if (f >= h.turningForce) h.state = TangentialHistory::VirginLoading;  // rejoined
       } else {
         // reversal on the reloading branch: a new unloading branch from here (Masing's
         // extended rules would return to the older branch; this memory is not kept).
         h.state = TangentialHistory::Unloading;
         h.turningForce = f;
-        theta = tangentFactor(-f, -h.turningForce, 2.0);
-        f = -advanceBranch(-f, -h.turningForce, 2.0, -along, slipped);
+        f = -advanceBranch(-f, -h.turningForce, 2.0, -along, theta, slipped);
       }
       break;
   }
