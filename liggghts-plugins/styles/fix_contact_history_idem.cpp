@@ -19,12 +19,19 @@ constexpr int kInitialCapacity = 8;
 
 FixContactHistoryIdem::FixContactHistoryIdem(LAMMPS* lmp, int narg, char** arg)
     : Fix(lmp, narg, arg) {
-  if (narg != 4)
+  if (narg != 4 && narg != 6)
     error->all(FLERR, "Illegal fix contacthistory/idem command: expected 'fix ID group "
-                      "contacthistory/idem N' with N = history values per contact");
+                      "contacthistory/idem N [capacity C]' with N = history values per contact "
+                      "and C = initial contacts per atom (grows when needed)");
   historySize_ = force->inumeric(FLERR, arg[3]);
   if (historySize_ < 1) error->all(FLERR, "fix contacthistory/idem: N must be >= 1");
   capacity_ = kInitialCapacity;
+  if (narg == 6) {
+    if (strcmp(arg[4], "capacity"))
+      error->all(FLERR, "fix contacthistory/idem: unknown keyword; accepted: capacity C");
+    capacity_ = force->inumeric(FLERR, arg[5]);
+    if (capacity_ < 1) error->all(FLERR, "fix contacthistory/idem: capacity must be >= 1");
+  }
   create_attribute = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);

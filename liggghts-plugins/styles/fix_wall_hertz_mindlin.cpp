@@ -179,9 +179,11 @@ void FixWallHertzMindlin::post_create() {
   const std::string historyId = std::string(id) + "_history";
   if (modify->find_fix(historyId.c_str()) < 0) {
     const std::string size = std::to_string(TangentialHistory::kSize);
-    char* fixarg[4] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
-                       const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str())};
-    modify->add_fix(4, fixarg);
+    // one wall: at most one contact per atom
+    char* fixarg[6] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
+                       const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str()),
+                       const_cast<char*>("capacity"), const_cast<char*>("1")};
+    modify->add_fix(6, fixarg);
   }
   history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(historyId.c_str())]);
 }
