@@ -4,10 +4,11 @@
 // half-spaces of body j's faces, one plane at a time: each face polygon is clipped by
 // Sutherland–Hodgman (CACM 1974) and the points on the plane close a new cap face (their
 // 2-D convex hull in the plane). This is the textbook half-space intersection of two convex
-// polytopes (O(F_i * F_j) worst case); planes of j that do not cut i (h_i(m) <= c, one
-// hill-climbing support query) are skipped, which leaves only the few planes near the
-// contact. CGAL's halfspace_intersection_3 would give the same polytope with exact
-// predicates, at a much higher cost and with a dual-hull step; it is not used.
+// polytopes (O(F_i * F_j) worst case). The planes of j facing i are applied first (the
+// first cut leaves only the slice of i near the contact) and planes that do not cut i
+// (h_i(m) <= c, one hill-climbing support query) are skipped. CGAL's halfspace_intersection_3 would
+// give the same polytope with exact predicates, at a much higher cost and with a dual-hull step; it
+// is not used.
 //
 // From the intersection polyhedron P:
 //   * overlapVolume V and its centroid (divergence theorem, fan tetrahedra from the vertex
