@@ -41,6 +41,10 @@ class FixContactHistoryIdem : public Fix {
   /// zeroed record is made when there is none. Returns nullptr if absent and !create.
   /// Creating a record may move all records (storage grows): earlier pointers become invalid.
   double* find(int i, tagint partner, bool create);
+  /// Makes room for one more record of atom i, so that the next find(i, ., true) moves nothing.
+  void reserveOne(int i) {
+    if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
+  }
   /// Erases the records of local atoms that find() did not visit since beginSweep().
   void endSweep();
   /// Number of contacts (records) of local atom i.

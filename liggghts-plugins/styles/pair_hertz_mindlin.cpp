@@ -194,10 +194,11 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       double* recordA = nullptr;
       double* recordB = nullptr;
       auto openRecords = [&]() {
+        // Room first: creating a record may grow the storage, which would move the other one.
+        if (localA) history_->reserveOne(a);
+        if (localB) history_->reserveOne(b);
         recordA = localA ? history_->find(a, tag[b], true) : nullptr;
         recordB = localB ? history_->find(b, tag[a], true) : nullptr;
-        // creating B's record may have grown the storage and moved A's: look it up again
-        if (recordA && recordB) recordA = history_->find(a, tag[b], false);
       };
       if (keepsGeometry) openRecords();
       double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + TangentialHistory::kSize : nullptr;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +12,23 @@ namespace idem::contact {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
+
+double cubeRootOfUnitInterval(double x) {
+  // libm's cbrt (frexp/ldexp/scalbn) was a sixth of the contact cost in the sphere benchmark.
+  // On [0, 1]: a bit-level first guess (the exponent divided by 3, Kahan's constant), two
+  // Halley steps (cubic convergence: ~5 % -> 1e-4 -> 1e-13) and one Newton step (-> rounding).
+  if (!(x > 2.2250738585072014e-308)) return 0.0;  // 0, subnormals (theta = 0: the spring is exhausted)
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEULL;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int k = 0; k < 2; ++k) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return y - (y * y * y - x) / (3.0 * y * y);
+}
 
 double tsujiDampingRatio(double restitution) {
   if (!(restitution > 0.0) || restitution > 1.0)
@@ -142,7 +161,7 @@ double advanceBranch(double f, double f0, double scale, double advance, double& 
                      bool& slipped) {
   // virgin: f - f0 = scale (1 - zeta^{3/2}) with zeta = 1 - s/(scale s_max)   (eq. 11-12)
   const double used = std::clamp((f - f0) / scale, 0.0, 1.0);
-  theta = std::cbrt(1.0 - used);                        // one cube root serves both
+  theta = cubeRootOfUnitInterval(1.0 - used);            // one cube root serves both
   const double zeta = theta * theta - advance / scale;  // (1 - used)^{2/3} - advance
   slipped = zeta <= 0.0;
   const double z = std::max(zeta, 0.0);

@@ -299,3 +299,20 @@ TEST(HertzMindlinLaw, RejectsImpossibleParameters) {
   EXPECT_THROW(makePairParameters(ok, ok, 0.0, 0.3, 0.3, RestitutionMapping::Tsuji, false),
                std::invalid_argument);
 }
+
+TEST(HertzMindlinLaw, CubeRootMatchesLibmToAFewUlp) {
+  // Against std::cbrt over [0, 1], from 1 down to 1e-300 (log-uniform) and near 0 and 1.
+  double worst = 0.0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double x = std::pow(10.0, -300.0 * k / 200000.0);
+    for (double v : {x, 1.0 - x * 1e-3}) {
+      const double ref = std::cbrt(v);
+      worst = std::max(worst, std::abs(cubeRootOfUnitInterval(v) - ref) / ref);
+    }
+  }
+  EXPECT_LE(worst, 4 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(cubeRootOfUnitInterval(0.0), 0.0);
+  EXPECT_EQ(cubeRootOfUnitInterval(-1e-3), 0.0);
+  EXPECT_DOUBLE_EQ(cubeRootOfUnitInterval(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(cubeRootOfUnitInterval(0.125), 0.5);
+}

@@ -73,6 +73,10 @@ inline double effectiveMass(double massI, double massJ) {
   return massI * massJ / (massI + massJ);
 }
 
+/// x^{1/3} for x in [0, 1] (the Mindlin–Deresiewicz stiffness factor), to a few ulp of
+/// std::cbrt and several times cheaper; 0 for x <= 0.
+double cubeRootOfUnitInterval(double x);
+
 /// Damping ratio of eq. 13, the mapping the paper uses for both eta and eta_tau.
 double tsujiDampingRatio(double restitution);
 
