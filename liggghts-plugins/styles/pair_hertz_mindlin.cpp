@@ -168,6 +168,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
 
   const bool keepsGeometry = geometryHistorySize() > 0;
   const int historySize = history_->historySize();
+  if (recordContacts_) contacts_.clear();
   history_->beginSweep();
   const int inum = list->inum;
   const int* ilist = list->ilist;
@@ -232,6 +233,18 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
           f[b][d] -= force[d];
           torque[b][d] += torqueB[d];
         }
+      }
+      if (recordContacts_ && localA) {  // each contact once over all ranks: by its lower-tag atom
+        ContactOutput out;
+        for (int d = 0; d < 3; ++d) {
+          out.point[d] = x[a][d] + contact.leverI[d];
+          out.normalForce[d] = result.normalForce[d];
+          out.tangentialForce[d] = result.tangentialForce[d];
+        }
+        out.id[0] = tag[a];
+        out.id[1] = tag[b];
+        out.type = lastContactType_;
+        contacts_.push_back(out);
       }
       if (evflag) {
         const double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};

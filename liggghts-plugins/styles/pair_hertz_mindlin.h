@@ -30,6 +30,18 @@ class PairHertzMindlin : public Pair {
   void init_style() override;
   double init_one(int, int) override;
 
+  /// One contact of the last force evaluation, for compute pair/idem/local (force networks).
+  struct ContactOutput {
+    double point[3];        ///< contact point (world)
+    double normalForce[3];  ///< on the lower-tag atom
+    double tangentialForce[3];
+    tagint id[2];           ///< atom tags, lower first
+    int type;               ///< 0 sphere-sphere; 1..6 the paper's contact types (Fig. 5c)
+  };
+  /// Keep the contacts of every force evaluation (only while a compute asks for them).
+  void recordContacts(bool on) { recordContacts_ = on; }
+  const std::vector<ContactOutput>& contacts() const { return contacts_; }
+
  protected:
   // Geometry layer, the only part that differs between spheres and polyhedra: the force loop,
   // the law and the history are shared (one place for each concept).
@@ -44,6 +56,8 @@ class PairHertzMindlin : public Pair {
   /// Contact of atoms a and b (a has the lower tag) whose bounding spheres overlap; false if
   /// the bodies do not touch. `geometryHistory` (geometryHistorySize() doubles, or nullptr).
   virtual bool contactOf(int a, int b, double* geometryHistory, idem::contact::Contact& contact);
+  /// Contact type of the last successful contactOf() (0 for spheres).
+  int lastContactType_ = 0;
 
  private:
   void allocate();
@@ -51,7 +65,9 @@ class PairHertzMindlin : public Pair {
   idem::liggghts::HertzMindlinOptions options_;
   idem::liggghts::HertzMindlinMaterials materials_;
   FixContactHistoryIdem* history_ = nullptr;
-  std::vector<double> maxRadius_;  // per type, of present and future (inserted) particles
+  std::vector<double> maxRadius_;
+  bool recordContacts_ = false;
+  std::vector<ContactOutput> contacts_;  // per type, of present and future (inserted) particles
 };
 
 }  // namespace LAMMPS_NS

@@ -47,7 +47,10 @@ void PairPolyhedronHertzMindlin::initGeometry() {
 bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory,
                                            idem::contact::Contact& contact) {
   const bool polyA = shapes_->isPolyhedron(a), polyB = shapes_->isPolyhedron(b);
-  if (!polyA && !polyB) return PairHertzMindlin::contactOf(a, b, geometryHistory, contact);
+  if (!polyA && !polyB) {
+    lastContactType_ = 0;
+    return PairHertzMindlin::contactOf(a, b, geometryHistory, contact);
+  }
   if (polyA != polyB)
     error->one(FLERR, "pair polyhedron/hertz/mindlin: contacts between a sphere type and a "
                       "polyhedron type are not implemented yet; make every type a polyhedron "
@@ -65,6 +68,7 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
   const np::ContactResult result = np::collide(body(a), body(b), narrowPhase_, cache);
   cache.toArray(geometryHistory);
   if (!result.colliding()) return false;
+  lastContactType_ = static_cast<int>(result.type);
   const BodyState stateA{vec(x[a]), vec(atom->v[a]), vec(atom->omega[a]), atom->rmass[a]};
   const BodyState stateB{vec(x[b]), vec(atom->v[b]), vec(atom->omega[b]), atom->rmass[b]};
   const auto c = np::makeContact(result, stateA, shapes_->equivalentDiameter(a), stateB,

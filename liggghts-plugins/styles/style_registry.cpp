@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "compute_pair_idem_local.h"
 #include "fix_contact_history_idem.h"
 #include "fix_couple_foam.h"
 #include "fix_nve_polyhedron.h"
@@ -59,6 +60,10 @@ Pair* createPair(LAMMPS* lmp) {
   return new T(lmp);
 }
 template <class T>
+Compute* createCompute(LAMMPS* lmp, int iarg, int narg, char** arg) {
+  return new T(lmp, iarg, narg, arg);
+}
+template <class T>
 Fix* createFix(LAMMPS* lmp, int narg, char** arg) {
   return new T(lmp, narg, arg);
 }
@@ -66,6 +71,10 @@ Fix* createFix(LAMMPS* lmp, int narg, char** arg) {
 struct PairEntry {
   const char* name;
   Pair* (*create)(LAMMPS*);
+};
+struct ComputeEntry {
+  const char* name;
+  Compute* (*create)(LAMMPS*, int, int, char**);
 };
 struct FixEntry {
   const char* name;
@@ -76,6 +85,9 @@ struct FixEntry {
 const PairEntry kPairs[] = {
     {"hertz/mindlin", &createPair<PairHertzMindlin>},
     {"polyhedron/hertz/mindlin", &createPair<PairPolyhedronHertzMindlin>},
+};
+const ComputeEntry kComputes[] = {
+    {"pair/idem/local", &createCompute<ComputePairIdemLocal>},
 };
 const FixEntry kFixes[] = {
     {"wall/hertz/mindlin", &createFix<FixWallHertzMindlin>},
@@ -97,6 +109,8 @@ void registerStyles(LAMMPS_NS::LAMMPS* lmp) {
   if (lmp->modify) {
     auto* fixMap = lmp->modify->*memberOf(FixMapTag{});
     for (const auto& e : kFixes) (*fixMap)[e.name] = e.create;
+    auto* computeMap = lmp->modify->*memberOf(ComputeMapTag{});
+    for (const auto& e : kComputes) (*computeMap)[e.name] = e.create;
   }
 }
 
@@ -104,6 +118,7 @@ std::vector<std::string> registeredStyleNames() {
   std::vector<std::string> names;
   for (const auto& e : kPairs) names.push_back(std::string("pair ") + e.name);
   for (const auto& e : kFixes) names.push_back(std::string("fix ") + e.name);
+  for (const auto& e : kComputes) names.push_back(std::string("compute ") + e.name);
   return names;
 }
 
