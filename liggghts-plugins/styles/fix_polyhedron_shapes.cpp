@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -29,8 +30,7 @@ constexpr const char* kShapes =
     "random corners N aspectratio AR seed S | box A B C | regular "
     "tetrahedron|cube|octahedron|dodecahedron|icosahedron | file PATH.off|.obj|.stl | sphere";
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kBorderValues = 6;  // shape, diameter, quaternion
-constexpr int kExchangeValues = 9;
+constexpr int kBorderValues = 6;  // template, diameter, quaternion (the first 6 columns)
 
 // splitmix64 (Steele et al. 2014): a well-mixed 64-bit hash, the same on every platform.
 std::uint64_t splitmix64(std::uint64_t x) {
@@ -142,6 +142,9 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
 
   vector_flag = 1;
   size_vector = 4;
+  peratom_flag = 1;
+  size_peratom_cols = kColumns;
+  peratom_freq = 1;
   global_freq = 1;
   extvector = 1;
 
@@ -152,7 +155,7 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
   atom->add_callback(0);
   atom->add_callback(2);
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
-  comm->maxexchange_fix = std::max(comm->maxexchange_fix, kExchangeValues);
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, static_cast<int>(kColumns));
 
   // Scripts size polyhedra by their bounding radius (what LIGGGHTS's radius means here): offer
   // the ratio bounding/equivalent radius per type as an equal-style variable
@@ -175,10 +178,7 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
 FixPolyhedronShapes::~FixPolyhedronShapes() {
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 2);
-  memory->destroy(shape_);
-  memory->destroy(diameter_);
-  memory->sfree(quat_);
-  memory->sfree(angmom_);
+  memory->destroy(state_);
 }
 
 int FixPolyhedronShapes::setmask() { return PRE_FORCE; }
@@ -188,7 +188,7 @@ void FixPolyhedronShapes::init() {
   // Adopt the atoms that exist already, so that masses and the output of the run's step 0
   // are the polyhedra's (ghosts follow in setup_pre_force).
   for (int i = 0; i < atom->nlocal; ++i)
-    if (shape_[i] == kUnadopted) adopt(i);
+    if (templateOf(i) == kUnadopted) adopt(i);
   // Modify::setup() calls set_arrays() on every atom of a fix that is `just_created`, which
   // would un-adopt them (and adopt() must run once per atom: it turns the sphere's mass into
   // the polyhedron's). They are initialised here, so that reset is switched off.
@@ -200,7 +200,7 @@ void FixPolyhedronShapes::pre_force(int) { adoptNewAtoms(); }
 
 void FixPolyhedronShapes::adoptNewAtoms() {
   for (int i = 0; i < atom->nlocal; ++i)
-    if (shape_[i] == kUnadopted) adopt(i);
+    if (templateOf(i) == kUnadopted) adopt(i);
   // Ghosts carry shape, size and orientation; refreshed every step (orientations change).
   comm->forward_comm_fix(this);
 }
@@ -208,17 +208,18 @@ void FixPolyhedronShapes::adoptNewAtoms() {
 void FixPolyhedronShapes::adopt(int i) {
   const int t = typeTemplate_[atom->type[i]];
   const double r = atom->radius[i];
+  double* row = state_[i];
   if (t == kSphere) {
-    shape_[i] = kSphere;
-    diameter_[i] = 2.0 * r;
+    row[kTemplate] = kSphere;
+    row[kDiameter] = 2.0 * r;
     return;
   }
   const auto& unit = *templates_[t];
   const double diameter = r / unit.boundingRadius();  // unit template: L = 1
   const double density = atom->rmass[i] / (4.0 / 3.0 * kPi * r * r * r);
   atom->rmass[i] = density * unit.volume() * diameter * diameter * diameter;
-  shape_[i] = t;
-  diameter_[i] = diameter;
+  row[kTemplate] = t;
+  row[kDiameter] = diameter;
   idem::rigid::Quat q = idem::rigid::Quat::Identity();
   if (randomOrientation_) {
     // Uniform random rotation (Shoemake 1992) from a hash of the seed and the atom tag.
@@ -227,90 +228,68 @@ void FixPolyhedronShapes::adopt(int i) {
     q = idem::rigid::Quat(std::sqrt(u1) * std::cos(2 * kPi * u3), std::sqrt(1 - u1) * std::sin(2 * kPi * u2),
                           std::sqrt(1 - u1) * std::cos(2 * kPi * u2), std::sqrt(u1) * std::sin(2 * kPi * u3));
   }
-  quat_[i][0] = q.w();
-  quat_[i][1] = q.x();
-  quat_[i][2] = q.y();
-  quat_[i][3] = q.z();
+  row[kQuaternion] = q.w();
+  row[kQuaternion + 1] = q.x();
+  row[kQuaternion + 2] = q.y();
+  row[kQuaternion + 3] = q.z();
   double moments[3];
   principalMoments(i, moments);
   const idem::rigid::Vec3 l = idem::rigid::angularMomentum(
       q, idem::rigid::Vec3(moments[0], moments[1], moments[2]),
       idem::rigid::Vec3(atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]));
-  for (int d = 0; d < 3; ++d) angmom_[i][d] = l[d];
+  for (int d = 0; d < 3; ++d) row[kAngularMomentum + d] = l[d];
 }
 
 void FixPolyhedronShapes::principalMoments(int i, double moments[3]) const {
-  const int t = shape_[i];
+  const int t = templateOf(i);
+  const double diameter = state_[i][kDiameter];
   if (t < 0) {  // solid sphere
-    const double r = 0.5 * diameter_[i];
+    const double r = 0.5 * diameter;
     moments[0] = moments[1] = moments[2] = 0.4 * atom->rmass[i] * r * r;
     return;
   }
   const auto& unit = *templates_[t];
   // unit template: moments per unit density scale with L^5, the volume with L^3
-  const double scale = atom->rmass[i] / unit.volume() * diameter_[i] * diameter_[i];
+  const double scale = atom->rmass[i] / unit.volume() * diameter * diameter;
   for (int d = 0; d < 3; ++d) moments[d] = unit.principalMoments()[d] * scale;
 }
 
 void FixPolyhedronShapes::grow_arrays(int nmax) {
-  memory->grow(shape_, nmax, "polyhedron/shapes:shape");
-  memory->grow(diameter_, nmax, "polyhedron/shapes:diameter");
-  quat_ = static_cast<double(*)[4]>(memory->srealloc(quat_, sizeof(double[4]) * nmax, "polyhedron/shapes:quat"));
-  angmom_ = static_cast<double(*)[3]>(memory->srealloc(angmom_, sizeof(double[3]) * nmax, "polyhedron/shapes:angmom"));
+  memory->grow(state_, nmax, kColumns, "polyhedron/shapes:state");
+  array_atom = state_;
   for (int i = nmax_; i < nmax; ++i) set_arrays(i);
   nmax_ = nmax;
 }
 
 void FixPolyhedronShapes::set_arrays(int i) {
-  shape_[i] = kUnadopted;
-  diameter_[i] = 0.0;
-  quat_[i][0] = 1.0;
-  quat_[i][1] = quat_[i][2] = quat_[i][3] = 0.0;
-  angmom_[i][0] = angmom_[i][1] = angmom_[i][2] = 0.0;
+  double* row = state_[i];
+  std::fill_n(row, static_cast<int>(kColumns), 0.0);
+  row[kTemplate] = kUnadopted;
+  row[kQuaternion] = 1.0;
 }
 
 void FixPolyhedronShapes::copy_arrays(int i, int j, int) {
-  shape_[j] = shape_[i];
-  diameter_[j] = diameter_[i];
-  for (int d = 0; d < 4; ++d) quat_[j][d] = quat_[i][d];
-  for (int d = 0; d < 3; ++d) angmom_[j][d] = angmom_[i][d];
+  std::copy_n(state_[i], static_cast<int>(kColumns), state_[j]);
 }
 
 int FixPolyhedronShapes::pack_exchange(int i, double* buf) {
-  buf[0] = shape_[i];
-  buf[1] = diameter_[i];
-  for (int d = 0; d < 4; ++d) buf[2 + d] = quat_[i][d];
-  for (int d = 0; d < 3; ++d) buf[6 + d] = angmom_[i][d];
-  return kExchangeValues;
+  std::copy_n(state_[i], static_cast<int>(kColumns), buf);
+  return kColumns;
 }
 
 int FixPolyhedronShapes::unpack_exchange(int nlocal, double* buf) {
-  shape_[nlocal] = static_cast<int>(buf[0]);
-  diameter_[nlocal] = buf[1];
-  for (int d = 0; d < 4; ++d) quat_[nlocal][d] = buf[2 + d];
-  for (int d = 0; d < 3; ++d) angmom_[nlocal][d] = buf[6 + d];
-  return kExchangeValues;
+  std::copy_n(buf, static_cast<int>(kColumns), state_[nlocal]);
+  return kColumns;
 }
 
 int FixPolyhedronShapes::pack_border(int n, int* list, double* buf) {
-  int m = 0;
-  for (int k = 0; k < n; ++k) {
-    const int i = list[k];
-    buf[m++] = shape_[i];
-    buf[m++] = diameter_[i];
-    for (int d = 0; d < 4; ++d) buf[m++] = quat_[i][d];
-  }
-  return m;
+  for (int k = 0; k < n; ++k) std::copy_n(state_[list[k]], kBorderValues, buf + k * kBorderValues);
+  return n * kBorderValues;
 }
 
 int FixPolyhedronShapes::unpack_border(int n, int first, double* buf) {
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    shape_[i] = static_cast<int>(buf[m++]);
-    diameter_[i] = buf[m++];
-    for (int d = 0; d < 4; ++d) quat_[i][d] = buf[m++];
-  }
-  return m;
+  for (int k = 0; k < n; ++k) std::copy_n(buf + k * kBorderValues, kBorderValues, state_[first + k]);
+  return n * kBorderValues;
 }
 
 int FixPolyhedronShapes::pack_comm(int n, int* list, double* buf, int, int*) {
@@ -321,19 +300,21 @@ int FixPolyhedronShapes::pack_comm(int n, int* list, double* buf, int, int*) {
 void FixPolyhedronShapes::unpack_comm(int n, int first, double* buf) { unpack_border(n, first, buf); }
 
 double FixPolyhedronShapes::memory_usage() {
-  return static_cast<double>(nmax_) * (sizeof(int) + sizeof(double) * 8);
+  return static_cast<double>(nmax_) * kColumns * sizeof(double);
 }
 
 double FixPolyhedronShapes::compute_vector(int n) {
   // rotational energy 1/2 w.L and angular momentum about the centres of mass
   double local[4] = {0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit) || shape_[i] == kUnadopted) continue;
+    if (!(atom->mask[i] & groupbit) || templateOf(i) == kUnadopted) continue;
     double moments[3];
     principalMoments(i, moments);
-    const idem::rigid::Vec3 l(angmom_[i][0], angmom_[i][1], angmom_[i][2]);
+    const double* a = state_[i] + kAngularMomentum;
+    const double* qq = state_[i] + kQuaternion;
+    const idem::rigid::Vec3 l(a[0], a[1], a[2]);
     local[0] += idem::rigid::rotationalEnergy(
-        idem::rigid::Quat(quat_[i][0], quat_[i][1], quat_[i][2], quat_[i][3]),
+        idem::rigid::Quat(qq[0], qq[1], qq[2], qq[3]),
         idem::rigid::Vec3(moments[0], moments[1], moments[2]), l);
     for (int d = 0; d < 3; ++d) local[1 + d] += l[d];
   }
@@ -343,10 +324,10 @@ double FixPolyhedronShapes::compute_vector(int n) {
 }
 
 const idem::shape::ConvexPolyhedron& FixPolyhedronShapes::scaledShape(int i) {
-  const auto key = std::make_pair(shape_[i], diameter_[i]);
+  const auto key = std::make_pair(templateOf(i), state_[i][kDiameter]);
   auto it = scaled_.find(key);
   if (it == scaled_.end())
     it = scaled_.emplace(key, std::make_unique<const idem::shape::ConvexPolyhedron>(
-                                  templates_[shape_[i]]->scaled(diameter_[i]))).first;
+                                  templates_[templateOf(i)]->scaled(state_[i][kDiameter]))).first;
   return *it->second;
 }

@@ -55,18 +55,18 @@ class FixPolyhedronShapes : public Fix {
   // --- for the other polyhedron styles -------------------------------------------------
   static constexpr int kSphere = -1;       ///< template index of an atom that is a sphere
   static constexpr int kUnadopted = -2;    ///< not yet seen by adoptNewAtoms()
-  int templateOf(int i) const { return shape_[i]; }
-  bool isPolyhedron(int i) const { return shape_[i] >= 0; }
+  int templateOf(int i) const { return static_cast<int>(state_[i][kTemplate]); }
+  bool isPolyhedron(int i) const { return state_[i][kTemplate] >= 0.0; }
   /// Unit template (equivalent diameter 1, body frame).
   const idem::shape::ConvexPolyhedron& unitShape(int t) const { return *templates_[t]; }
   int templateCount() const { return static_cast<int>(templates_.size()); }
   const std::string& templateName(int t) const { return templateNames_[t]; }
-  double equivalentDiameter(int i) const { return diameter_[i]; }
+  double equivalentDiameter(int i) const { return state_[i][kDiameter]; }
   /// The shape of atom i at its size (body frame). Sizes are cached per (template, diameter):
   /// a grading of N discrete sizes holds N copies per template, whatever the particle count.
   const idem::shape::ConvexPolyhedron& scaledShape(int i);
-  double* quaternion(int i) { return quat_[i]; }  ///< (w, x, y, z), body -> world
-  double* angularMomentum(int i) { return angmom_[i]; }  ///< world frame
+  double* quaternion(int i) { return &state_[i][kQuaternion]; }  ///< (w, x, y, z), body -> world
+  double* angularMomentum(int i) { return &state_[i][kAngularMomentum]; }  ///< world frame
   /// Principal moments of atom i (from its mass and size).
   void principalMoments(int i, double moments[3]) const;
   /// Adopts atoms created since the last call (see the class comment) and refreshes ghosts.
@@ -82,11 +82,12 @@ class FixPolyhedronShapes : public Fix {
   bool randomOrientation_ = true;
   unsigned long long seed_ = 0;
 
+  // Per-atom state, one row per atom, also the fix's per-atom output (f_ID[1] ... f_ID[9]):
+  // template index (-1 sphere, -2 not yet adopted), equivalent diameter, quaternion (4),
+  // angular momentum (3).
+  enum Column { kTemplate = 0, kDiameter = 1, kQuaternion = 2, kAngularMomentum = 6, kColumns = 9 };
   int nmax_ = 0;
-  int* shape_ = nullptr;
-  double* diameter_ = nullptr;
-  double (*quat_)[4] = nullptr;
-  double (*angmom_)[3] = nullptr;
+  double** state_ = nullptr;
 };
 
 }  // namespace LAMMPS_NS

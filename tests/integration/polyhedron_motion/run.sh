@@ -49,6 +49,15 @@ if not same:
     for a, b in zip(one, two):
         print("  1:", " ".join(a)); print("  2:", " ".join(b))
 fails += not same
+# per-atom output of fix polyhedron/shapes: template index per type (type 1 -> template 0,
+# type 2 -> template 1) and equivalent diameter L = 2 r / (bounding/equivalent radius ratio).
+ratios = [float(l.split()[-1]) for l in open("one.out") if "bounding/equivalent radius" in l]
+types = {1: 1, 2: 2, 3: 1}
+okPerAtom = all(int(float(a[11])) == types[int(a[0])] - 1 and
+                abs(float(a[12]) * ratios[types[int(a[0])] - 1] / (2 * float(a[10])) - 1) < 1e-4
+                for a in one)
+print(f"{'ok  ' if okPerAtom else 'FAIL'} per-atom output f_shapes[1..2]: template and equivalent diameter of each particle")
+fails += not okPerAtom
 # t = 2 s of flight in a periodic box 0.2 m wide: |vx| t > 0.2 means every particle crossed
 # the rank boundary (x = 0 with 2 ranks) at least once.
 crossed = all(abs(float(a[4])) * 2.0 > 0.2 for a in one)
@@ -80,6 +89,6 @@ fails += not ok
 same = open("one_20000.vtk").read() == open("two_20000.vtk").read()
 print(f"{'ok  ' if same else 'FAIL'} vtk: 1 and 2 ranks write identical files")
 fails += not same
-print(f"polyhedron_motion: {8 - fails} passed, {fails} failed")
+print(f"polyhedron_motion: {9 - fails} passed, {fails} failed")
 sys.exit(1 if fails else 0)
 PY
