@@ -22,12 +22,7 @@ FixNVEPolyhedron::FixNVEPolyhedron(LAMMPS* lmp, int narg, char** arg) : Fix(lmp,
 int FixNVEPolyhedron::setmask() { return INITIAL_INTEGRATE | FINAL_INTEGRATE; }
 
 void FixNVEPolyhedron::init() {
-  shapes_ = nullptr;
-  for (int i = 0; i < modify->nfix; ++i)
-    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
-      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
-  if (!shapes_)
-    error->all(FLERR, "fix nve/polyhedron needs a fix polyhedron/shapes (which types are polyhedra)");
+  shapes_ = FixPolyhedronShapes::find(modify, error, "fix nve/polyhedron");
   if (!atom->torque_flag) error->all(FLERR, "fix nve/polyhedron requires atom_style sphere or granular");
   dt_ = update->dt;
 }

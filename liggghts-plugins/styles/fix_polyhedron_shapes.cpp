@@ -19,6 +19,7 @@
 #include "input.h"
 #include "variable.h"
 #include "memory.h"
+#include "modify.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -330,4 +331,16 @@ const idem::shape::ConvexPolyhedron& FixPolyhedronShapes::scaledShape(int i) {
     it = scaled_.emplace(key, std::make_unique<const idem::shape::ConvexPolyhedron>(
                                   templates_[templateOf(i)]->scaled(state_[i][kDiameter]))).first;
   return *it->second;
+}
+
+FixPolyhedronShapes* FixPolyhedronShapes::find(Modify* modify, Error* error, const char* caller) {
+  for (int i = 0; i < modify->nfix; ++i)
+    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
+      return static_cast<FixPolyhedronShapes*>(modify->fix[i]);
+  if (caller) {
+    const std::string msg = std::string(caller) +
+                            " needs a fix polyhedron/shapes (which atom types are polyhedra)";
+    error->all(FLERR, msg.c_str());
+  }
+  return nullptr;
 }

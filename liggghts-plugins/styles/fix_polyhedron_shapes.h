@@ -53,6 +53,9 @@ class FixPolyhedronShapes : public Fix {
   double compute_vector(int) override;
 
   // --- for the other polyhedron styles -------------------------------------------------
+  /// The fix polyhedron/shapes of the run; with `caller` set, stops with an error naming the
+  /// caller when there is none, otherwise returns nullptr then.
+  static FixPolyhedronShapes* find(class Modify* modify, class Error* error, const char* caller);
   static constexpr int kSphere = -1;       ///< template index of an atom that is a sphere
   static constexpr int kUnadopted = -2;    ///< not yet seen by adoptNewAtoms()
   int templateOf(int i) const { return static_cast<int>(state_[i][kTemplate]); }

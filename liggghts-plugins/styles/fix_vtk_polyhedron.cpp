@@ -37,11 +37,7 @@ FixVtkPolyhedron::FixVtkPolyhedron(LAMMPS* lmp, int narg, char** arg) : Fix(lmp,
 int FixVtkPolyhedron::setmask() { return END_OF_STEP; }
 
 void FixVtkPolyhedron::init() {
-  shapes_ = nullptr;
-  for (int i = 0; i < modify->nfix; ++i)
-    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
-      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
-  if (!shapes_) error->all(FLERR, "fix vtk/polyhedron needs a fix polyhedron/shapes");
+  shapes_ = FixPolyhedronShapes::find(modify, error, "fix vtk/polyhedron");
 }
 
 void FixVtkPolyhedron::setup(int) { write(); }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "atom.h"
+#include "eigen_adapters.h"
 #include "error.h"
 #include "fix_contact_history_idem.h"
 #include "force.h"
@@ -17,6 +18,7 @@
 #include "update.h"
 
 using namespace LAMMPS_NS;
+using idem::liggghts::toVec3;
 using namespace FixConst;
 using idem::contact::BodyState;
 using idem::contact::TangentialHistory;
@@ -24,7 +26,6 @@ using idem::contact::Vec3;
 
 namespace {
 constexpr const char* kPrimitives = "xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY";
-Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
 }  // namespace
 
 FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
@@ -166,7 +167,7 @@ double FixWallHertzMindlin::particleSize(int i) const { return 2.0 * atom->radiu
 
 bool FixWallHertzMindlin::contactOf(int i, const Vec3& point, const Vec3& normal,
                                     idem::contact::Contact& contact) {
-  const BodyState body{vec(atom->x[i]), vec(atom->v[i]), vec(atom->omega[i]), atom->rmass[i]};
+  const BodyState body{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
   const auto c = idem::contact::sphereWallContact(body, atom->radius[i], point, normal, velocity_);
   if (!c) return false;
   contact = *c;
@@ -260,7 +261,7 @@ void FixWallHertzMindlin::post_force(int) {
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     if (plane && std::abs(x[i][planeAxis] - planeAt) >= radius[i]) continue;  // cheap reject
-    const Vec3 xi = vec(x[i]);
+    const Vec3 xi = toVec3(x[i]);
     Vec3 point, normal;
     if (!wallFrame(xi, point, normal)) continue;
     // first phase: the bounding sphere (quick reject), then the size filter, then the body

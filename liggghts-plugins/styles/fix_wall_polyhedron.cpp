@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "atom.h"
+#include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
 #include "idem/narrowphase/narrowphase.h"
@@ -11,13 +12,10 @@
 #include "modify.h"
 
 using namespace LAMMPS_NS;
+using idem::liggghts::toVec3;
 using idem::contact::BodyState;
 using idem::contact::Vec3;
 namespace np = idem::narrowphase;
-
-namespace {
-Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
-}  // namespace
 
 FixWallPolyhedron::FixWallPolyhedron(LAMMPS* lmp, int narg, char** arg)
     : FixWallHertzMindlin(lmp, narg, arg) {
@@ -27,11 +25,7 @@ FixWallPolyhedron::FixWallPolyhedron(LAMMPS* lmp, int narg, char** arg)
 }
 
 void FixWallPolyhedron::initGeometry() {
-  shapes_ = nullptr;
-  for (int i = 0; i < modify->nfix; ++i)
-    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
-      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
-  if (!shapes_) error->all(FLERR, "fix wall/polyhedron needs a fix polyhedron/shapes");
+  shapes_ = FixPolyhedronShapes::find(modify, error, "fix wall/polyhedron");
 }
 
 bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
@@ -40,7 +34,7 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
   np::Body body;
   body.shape = &shapes_->scaledShape(i);
   const double* q = shapes_->quaternion(i);
-  body.pose.position = vec(atom->x[i]);
+  body.pose.position = toVec3(atom->x[i]);
   body.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
   np::ContactResult result;
   if (primitive() == Primitive::ZCylinder) {
@@ -53,7 +47,7 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
     result = np::planeContact(body, np::PlaneWall{point, normal});
   }
   if (!result.colliding()) return false;
-  const BodyState state{vec(atom->x[i]), vec(atom->v[i]), vec(atom->omega[i]), atom->rmass[i]};
+  const BodyState state{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
   const auto c = np::makeWallContact(result, state, shapes_->equivalentDiameter(i), wallVelocity());
   if (!c) return false;
   contact = *c;

@@ -8,6 +8,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "eigen_adapters.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_contact_history_idem.h"
@@ -21,6 +22,7 @@
 #include "update.h"
 
 using namespace LAMMPS_NS;
+using idem::liggghts::toVec3;
 using idem::contact::BodyState;
 using idem::contact::TangentialHistory;
 using idem::contact::Vec3;
@@ -28,7 +30,6 @@ using idem::contact::Vec3;
 namespace {
 constexpr const char* kHistoryFixId = "idem_pair_history";
 
-Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
 }  // namespace
 
 PairHertzMindlin::PairHertzMindlin(LAMMPS* lmp) : Pair(lmp) {
@@ -261,8 +262,8 @@ bool PairHertzMindlin::contactOf(int a, int b, double* /*geometryHistory*/,
   double** x = atom->x;
   double** v = atom->v;
   double** omega = atom->omega;
-  const BodyState bodyA{vec(x[a]), vec(v[a]), vec(omega[a]), atom->rmass[a]};
-  const BodyState bodyB{vec(x[b]), vec(v[b]), vec(omega[b]), atom->rmass[b]};
+  const BodyState bodyA{toVec3(x[a]), toVec3(v[a]), toVec3(omega[a]), atom->rmass[a]};
+  const BodyState bodyB{toVec3(x[b]), toVec3(v[b]), toVec3(omega[b]), atom->rmass[b]};
   const auto c = idem::contact::sphereSphereContact(bodyA, atom->radius[a], bodyB, atom->radius[b]);
   if (!c) return false;
   contact = *c;

@@ -5,18 +5,16 @@
 #include <string>
 
 #include "atom.h"
+#include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
+using idem::liggghts::toVec3;
 using idem::contact::BodyState;
 using idem::contact::Vec3;
 namespace np = idem::narrowphase;
-
-namespace {
-Vec3 vec(const double* a) { return Vec3(a[0], a[1], a[2]); }
-}  // namespace
 
 int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
   if (strcmp(arg[iarg], "detection")) return 0;
@@ -35,13 +33,7 @@ const char* PairPolyhedronHertzMindlin::keywordList() const {
 }
 
 void PairPolyhedronHertzMindlin::initGeometry() {
-  shapes_ = nullptr;
-  for (int i = 0; i < modify->nfix; ++i)
-    if (!strcmp(modify->fix[i]->style, "polyhedron/shapes"))
-      shapes_ = static_cast<FixPolyhedronShapes*>(modify->fix[i]);
-  if (!shapes_)
-    error->all(FLERR, "pair polyhedron/hertz/mindlin needs a fix polyhedron/shapes "
-                      "(which atom types are polyhedra)");
+  shapes_ = FixPolyhedronShapes::find(modify, error, "pair polyhedron/hertz/mindlin");
 }
 
 bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory,
@@ -60,7 +52,7 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     np::Body bi;
     bi.shape = &shapes_->scaledShape(i);
     const double* q = shapes_->quaternion(i);
-    bi.pose.position = vec(x[i]);
+    bi.pose.position = toVec3(x[i]);
     bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
     return bi;
   };
@@ -69,8 +61,8 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
   cache.toArray(geometryHistory);
   if (!result.colliding()) return false;
   lastContactType_ = static_cast<int>(result.type);
-  const BodyState stateA{vec(x[a]), vec(atom->v[a]), vec(atom->omega[a]), atom->rmass[a]};
-  const BodyState stateB{vec(x[b]), vec(atom->v[b]), vec(atom->omega[b]), atom->rmass[b]};
+  const BodyState stateA{toVec3(x[a]), toVec3(atom->v[a]), toVec3(atom->omega[a]), atom->rmass[a]};
+  const BodyState stateB{toVec3(x[b]), toVec3(atom->v[b]), toVec3(atom->omega[b]), atom->rmass[b]};
   const auto c = np::makeContact(result, stateA, shapes_->equivalentDiameter(a), stateB,
                                  shapes_->equivalentDiameter(b));
   if (!c) return false;
