@@ -139,14 +139,29 @@ TangentialHistory TangentialHistory::fromArray(const double* in) {
   return h;
 }
 
-double hertzNormalForce(double overlap, double overlapRate, double equivalentRadius,
+namespace {
+
+/// Elastic part K_H s^{3/2} and total Hertz force of eqs. 5-7, sharing the square roots.
+struct NormalForce {
+  double elastic;
+  double total;
+};
+NormalForce normalForce(double overlap, double overlapRate, double equivalentRadius,
                         double effectiveMass, const PairParameters& p) {
   const double kH = 4.0 / 3.0 * p.reducedModulus * std::sqrt(equivalentRadius);  // eq. 6
   const double cH = std::sqrt(5.0) * p.dampingRatio * std::sqrt(effectiveMass * kH);  // eq. 7
   const double root4 = std::sqrt(std::sqrt(overlap));
-  double fn = kH * overlap * root4 * root4 + cH * root4 * overlapRate;  // eq. 5 (s^{3/2}, s^{1/4})
-  if (p.limitForce && fn < 0.0) fn = 0.0;
-  return fn;
+  const double elastic = kH * overlap * root4 * root4;
+  double total = elastic + cH * root4 * overlapRate;  // eq. 5 (s^{3/2}, s^{1/4})
+  if (p.limitForce && total < 0.0) total = 0.0;
+  return {elastic, total};
+}
+
+}  // namespace
+
+double hertzNormalForce(double overlap, double overlapRate, double equivalentRadius,
+                        double effectiveMass, const PairParameters& p) {
+  return normalForce(overlap, overlapRate, equivalentRadius, effectiveMass, p).total;
 }
 
 namespace {
@@ -175,15 +190,14 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
   ContactForce out;
   const Vec3& n = k.normal;
   const double vn = k.relativeVelocity.dot(n);
-  const double fn = hertzNormalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const double fn = hertz.total;
   out.normalForceMagnitude = fn;
   out.normalForce = fn * n;
 
   // Mindlin–Deresiewicz spring: curves scaled by mu P with P the elastic (Hertz) load, so that
   // k_t0 = 8 G* a exactly; Coulomb limit mu F_n with the total, non-negative normal force.
-  const double elasticLoad = 4.0 / 3.0 * p.reducedModulus * std::sqrt(k.equivalentRadius) *
-                             k.overlap * std::sqrt(k.overlap);
-  const double muP = p.staticFriction * elasticLoad;
+  const double muP = p.staticFriction * hertz.elastic;
   const double coulomb = std::max(fn, 0.0);
   if (muP <= 0.0 || coulomb <= 0.0) {
     out.history = TangentialHistory();  // no friction, or no load: nothing to remember
