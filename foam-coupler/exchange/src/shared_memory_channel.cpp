@@ -227,6 +227,41 @@ std::optional<FieldSet> offeredFields(const std::string& name) {
   return FieldSet::fromMask(header->fieldMask);
 }
 
+bool rejectSegment(const std::string& name, Participant who, const std::string& reason) {
+  validateName(name);
+  validateParticipant(who);
+  const int fd = shm_open(name.c_str(), O_RDWR, 0);
+  if (fd < 0) return false;
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || static_cast<std::size_t>(st.st_size) < kHeaderBytes) {
+    close(fd);
+    return false;
+  }
+  void* address = mmap(nullptr, kHeaderBytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  close(fd);
+  if (address == MAP_FAILED) return false;
+  auto* header = static_cast<SegmentHeader*>(address);
+  StablePrefix& prefix = header->prefix;
+  bool told = false;
+  if (prefix.magic.load(std::memory_order_acquire) == kMagic &&
+      prefix.layoutVersion == kLayoutVersion && prefix.headerBytes == kHeaderBytes) {
+    SideBlock& mine = header->sides[static_cast<int>(who.side)];
+    std::int32_t none = 0;
+    if (mine.failedRank.compare_exchange_strong(none, who.rank + 1)) {
+      std::snprintf(mine.failure, sizeof mine.failure, "%s", reason.c_str());
+      mine.failureReady.store(1, std::memory_order_release);
+    }
+    prefix.rejectedVersion.store(kLayoutVersion);
+    prefix.rejectedBySide.store(static_cast<std::uint32_t>(who.side));
+    prefix.rejectedByPid.store(getpid(), std::memory_order_release);
+    // wake a creator sleeping on the peer's sequence word
+    detail::futexWakeAll(mine.sequence);
+    told = true;
+  }
+  munmap(address, kHeaderBytes);
+  return told;
+}
+
 bool removeSegment(const std::string& name) {
   validateName(name);
   return shm_unlink(name.c_str()) == 0;

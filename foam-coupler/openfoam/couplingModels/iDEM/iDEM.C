@@ -206,29 +206,42 @@ void Foam::idem::couplingModels::iDEM::openChannel()
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+    // A mismatch is told to the DEM side through the segment (rejectSegment), so that it
+    // stops at once with this reason instead of waiting out its attach timeout.
+    const ex::Participant who{ex::Side::Cfd, Pstream::myProcNo(), Pstream::nProcs()};
+    auto mismatch = [&](const std::string& why)
+    {
+        ex::rejectSegment(segment_, who, "idemFoam (CFD) rejected the layout: " + why);
+        FatalErrorInFunction << why.c_str() << exit(FatalError);
+    };
     for (int i = 0; i < ex::kFieldCount; ++i)
     {
         const auto f = static_cast<ex::Field>(i);
         if (needed.contains(f) && !offered->contains(f))
         {
-            FatalErrorInFunction
-                << "iDEM: segment " << segment_ << " carries " << offered->toString().c_str()
-                << " but the chosen models need " << needed.toString().c_str()
-                << " (missing " << ex::traits(f).name << "). Add it to 'fields' of fix"
-                << " couple/foam" << (f == ex::Field::ExchangeCoefficient
-                   || f == ex::Field::FluidVelocity ? " (or use 'implicit yes' there)" : "")
-                << (f == ex::Field::Orientation || f == ex::Field::ShapeId
-                   ? ", or set 'area sphere' in iDEMCoeffs" : "")
-                << "." << exit(FatalError);
+            mismatch
+            (
+                "iDEM: segment " + std::string(segment_) + " carries "
+              + offered->toString() + " but the chosen models need " + needed.toString()
+              + " (missing " + ex::traits(f).name + "). Add it to 'fields' of fix"
+                " couple/foam"
+              + (f == ex::Field::ExchangeCoefficient || f == ex::Field::FluidVelocity
+                 ? " (or use 'implicit yes' there)" : "")
+              + (f == ex::Field::Orientation || f == ex::Field::ShapeId
+                 ? ", or set 'area sphere' in iDEMCoeffs" : "")
+              + "."
+            );
         }
     }
     if (implicit_ != offered->contains(ex::Field::ExchangeCoefficient))
     {
-        FatalErrorInFunction
-            << "iDEM: 'implicit " << (implicit_ ? "yes" : "no") << "' in iDEMCoeffs but fix"
-            << " couple/foam uses 'implicit " << (implicit_ ? "no" : "yes") << "' (segment "
-            << segment_ << " carries " << offered->toString().c_str()
-            << "); both sides must agree." << exit(FatalError);
+        mismatch
+        (
+            std::string("iDEM: 'implicit ") + (implicit_ ? "yes" : "no") + "' in iDEMCoeffs but"
+            " fix couple/foam uses 'implicit " + (implicit_ ? "no" : "yes") + "' (segment "
+          + std::string(segment_) + " carries " + offered->toString()
+          + "); both sides must agree."
+        );
     }
 
     ex::ChannelOptions options;
@@ -239,7 +252,7 @@ void Foam::idem::couplingModels::iDEM::openChannel()
         channel_ = ex::SharedMemoryChannel::open
         (
             segment_,
-            ex::Participant{ex::Side::Cfd, Pstream::myProcNo(), Pstream::nProcs()},
+            who,
             *offered,
             options
         );

@@ -169,6 +169,14 @@ SegmentStatus inspectSegment(const std::string& name);
 /// wait for offeredFields(), check it contains what is needed, then open(name, who, *offered).
 std::optional<FieldSet> offeredFields(const std::string& name);
 
+/// Tells the creator of segment `name` that side `who.side` refuses it, with `reason` (e.g. a
+/// field its models need is not carried): the creator's next wait ends at once with a
+/// PeerFailure "the <side> side (pid) rejected segment <name>: <reason>", instead of waiting
+/// out the attach timeout for a peer that will never attach. For a side that checks
+/// offeredFields() before open() and gives up. Returns false if there is no live segment of
+/// this build's layout version under `name` (nothing to tell).
+bool rejectSegment(const std::string& name, Participant who, const std::string& reason);
+
 /// Unlinks segment `name` unconditionally; true if it existed. The launcher calls it after
 /// both processes ended, whatever happened to them.
 bool removeSegment(const std::string& name);
