@@ -43,10 +43,11 @@ for entry in sys.argv[1:]:
     check(finite and len(rows) > 5, f"{name}: finite energies over {len(rows)} outputs")
     if not finite: continue
     e0 = energies[0]; emax = max(energies)
-    print(f"note {name}: energy max/start = {emax/e0:.4f}, end/start = {energies[-1]/e0:.4f} (e = 1, mu = 0: ideally 1)")
-    # Bound on any overlap with the floor: all kinetic energy E0 of the grain stored in one Hertz
-    # spring, 2/5 K s^{5/2} = E0 with K = 4/3 E* sqrt(L/2), E* = E/(2 (1 - nu^2)) (same material).
-    # E0 of the big grain: its share of the start (the fine one carries (1/10)^3 of its mass).
+    check(emax <= e0 * (1 + 1e-3), f"{name}: energy never above the start: max/start = {emax/e0:.6f} (limit 1 + 1e-3)")
+    check(energies[-1] >= e0 * (1 - 1e-3), f"{name}: elastic impacts keep the energy: end/start = {energies[-1]/e0:.6f} (limit 1 - 1e-3)")
+    # Bound on any corner's depth below the floor: all kinetic energy E0 stored in the corner
+    # springs, sum 2/5 K d_k^{5/2} <= E0, so every d_k <= (5 E0 / (2 K))^{2/5} with
+    # K = 4/3 E* sqrt(L/2), E* = E/(2 (1 - nu^2)) (same material as the floor).
     ratio = next(float(l.split()[-1]) for l in open(name + ".out") if "template 0" in l)
     L = 0.02 / ratio
     K = 4 / 3 * (1e8 / (2 * (1 - 0.3**2))) * math.sqrt(L / 2)

@@ -53,9 +53,11 @@ for name in ("np1", "np2"):
     boundCyl = (max(abs(r["cylinder"]), 1e-3) / (4 / 3 * Estar * math.sqrt(L / 2))) ** (2 / 3)
     check(rmax < 0.025 + max(bound, boundCyl), f"{name}: outermost vertex at r = {rmax:.5f} m (cylinder 0.025; bound +{max(bound, boundCyl):.1e})")
 # compute pair/idem/local: the force network of the final state. Each contact point lies within
-# the bounding spheres of both grains, the normal force pushes the lower-tag grain away from the
-# other, |F_t| <= mu |F_n| (mu = 0.4, Coulomb), the types are the paper's six (Fig. 5c; 1..6),
-# and 1 and 2 ranks list the same contacts once each.
+# the bounding spheres of both grains, |F_t| <= mu |F_n| (mu = 0.4, Coulomb), the normal and
+# tangential forces are perpendicular, the types are the paper's six (Fig. 5c; 1..6), and 1 and
+# 2 ranks list the same contacts once each. (Whether F_n points "away from the other centre" is
+# no test for elongated grains: their contact normal can make more than 90 degrees with the
+# line of centres.)
 def contacts(name):
     txt = open(name + ".contacts").read().split("ITEM: ENTRIES")[-1].strip().splitlines()[1:]
     return [list(map(float, l.split())) for l in txt]
@@ -69,12 +71,13 @@ for name in ("np1", "np2"):
         a, b = g[int(c[9])], g[int(c[10])]
         for grain in (a, b):
             inside &= math.dist(c[0:3], grain[1:4]) <= grain[0] * (1 + 1e-9)
-        pushes &= sum(c[3 + k] * (a[1 + k] - b[1 + k]) for k in range(3)) > 0
+        fn, ft = math.hypot(*c[3:6]), math.hypot(*c[6:9])
+        pushes &= abs(sum(c[3 + k] * c[6 + k] for k in range(3))) <= 1e-9 * (fn * ft + 1e-300)
         coulomb &= math.hypot(*c[6:9]) <= 0.4 * math.hypot(*c[3:6]) * (1 + 1e-9)
         types &= 1 <= c[11] <= 6
     check(len(net) > 50, f"{name}: {len(net)} grain-grain contacts in the network")
     check(inside, f"{name}: every contact point inside both bounding spheres")
-    check(pushes, f"{name}: every normal force repulsive")
+    check(pushes, f"{name}: normal and tangential forces perpendicular at every contact")
     check(coulomb, f"{name}: every tangential force within mu |F_n| (Coulomb)")
     check(types, f"{name}: contact types among the paper's six")
 key = lambda net: sorted((int(c[9]), int(c[10])) for c in net)

@@ -123,4 +123,27 @@ ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
   return r;
 }
 
+VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall) {
+  VertexSpringSum sum;
+  const Mat3 R = rotationOf(particle);
+  const Vec3 n = wall.normal.normalized();
+  const double centreHeight = n.dot(particle.pose.position - wall.point);
+  double weight = 0.0;
+  Vec3 weighted = Vec3::Zero();
+  for (const Vec3& v : particle.shape->vertices()) {
+    const Vec3 arm = R * v;
+    const double depth = -(centreHeight + n.dot(arm));  // relative to the centre: size-scale rounding
+    if (!(depth > 0.0)) continue;
+    const double w = depth * std::sqrt(depth);
+    weight += w;
+    weighted += w * arm;
+    ++sum.vertices;
+  }
+  if (weight > 0.0) {
+    sum.effectiveDepth = std::cbrt(weight * weight);
+    sum.loadCentre = particle.pose.position + weighted / weight;
+  }
+  return sum;
+}
+
 }  // namespace idem::narrowphase

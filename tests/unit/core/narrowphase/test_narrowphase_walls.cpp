@@ -126,3 +126,50 @@ TEST(NarrowPhaseWalls, CylinderDepthIsTheFarthestCorner) {
 
 }  // namespace
 }  // namespace idem::narrowphase
+
+// The vertex-spring sum of fix wall/polyhedron against independent expectations: one corner is
+// one Hertz spring; a face is its corners' springs; and the total force and moment are the
+// gradient of U = sum 2/5 K d^{5/2} (checked by finite differences of U).
+namespace {
+double springEnergy(const idem::narrowphase::Body& b, const idem::narrowphase::PlaneWall& w) {
+  double u = 0.0;
+  const Eigen::Matrix3d R = b.pose.orientation.toRotationMatrix();
+  for (const auto& v : b.shape->vertices()) {
+    const double d = -w.normal.dot(R * v + b.pose.position - w.point);
+    if (d > 0.0) u += 0.4 * d * d * std::sqrt(d);  // K = 1
+  }
+  return u;
+}
+}  // namespace
+
+TEST(NarrowPhaseWalls, VertexSpringSumIsTheGradientOfTheCornerSprings) {
+  using namespace idem::narrowphase;
+  const auto cube = idem::shape::regularSolid(idem::shape::RegularSolid::Cube, 1.0);
+  const PlaneWall floor{Vec3::Zero(), Vec3::UnitZ()};
+  // a face flat on the floor, 1e-3 deep: four equal springs, centre of the face
+  Body flat{&cube, Pose{Vec3(0.2, -0.1, 0.5 - 1e-3), Quat::Identity()}};
+  const VertexSpringSum f = vertexSpringSum(flat, floor);
+  EXPECT_EQ(f.vertices, 4);
+  EXPECT_NEAR(f.effectiveDepth, std::cbrt(16.0) * 1e-3, 1e-15);  // (4 d^{3/2})^{2/3}
+  EXPECT_NEAR((f.loadCentre - Vec3(0.2, -0.1, -1e-3)).norm(), 0.0, 1e-12);
+  // a tilted cube: total force K s^{3/2} = -dU/dz and moment ((c - x) x n) K s^{3/2} = -dU/dtheta
+  const Quat q = Quat(Eigen::AngleAxisd(0.3, Vec3(1, 2, 0.5).normalized()));
+  Body tilted{&cube, Pose{Vec3(0.0, 0.0, 0.62), q}};
+  const VertexSpringSum t = vertexSpringSum(tilted, floor);
+  ASSERT_GT(t.vertices, 0);
+  const double force = t.effectiveDepth * std::sqrt(t.effectiveDepth);
+  const double h = 1e-7;
+  Body up = tilted, down = tilted;
+  up.pose.position.z() += h;
+  down.pose.position.z() -= h;
+  const double dUdz = (springEnergy(up, floor) - springEnergy(down, floor)) / (2 * h);
+  EXPECT_NEAR(-dUdz, force, 1e-6 * force);
+  const Vec3 moment = (t.loadCentre - tilted.pose.position).cross(Vec3::UnitZ()) * force;
+  for (int axis = 0; axis < 3; ++axis) {
+    Body plus = tilted, minus = tilted;
+    plus.pose.orientation = Quat(Eigen::AngleAxisd(h, Vec3::Unit(axis))) * q;
+    minus.pose.orientation = Quat(Eigen::AngleAxisd(-h, Vec3::Unit(axis))) * q;
+    const double dUdtheta = (springEnergy(plus, floor) - springEnergy(minus, floor)) / (2 * h);
+    EXPECT_NEAR(-dUdtheta, moment[axis], 1e-6 * force) << "axis " << axis;
+  }
+}

@@ -39,4 +39,16 @@ ContactResult planeContact(const Body& particle, const PlaneWall& wall,
 ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
                               const Tolerances& tolerances = {});
 
+/// Penetrating vertices of a polyhedron against a plane, summed as Hertz springs of the same
+/// stiffness: U = sum_k 2/5 K d_k^{5/2}. `effectiveDepth` s = (sum d_k^{3/2})^{2/3} gives the
+/// total force K s^{3/2}, and `loadCentre` (the d^{3/2}-weighted mean of the vertices) the
+/// total moment: together they are -grad U exactly, a potential force, and a face resting on
+/// the wall shares its load among its corners (fix wall/polyhedron).
+struct VertexSpringSum {
+  double effectiveDepth = 0.0;
+  Vec3 loadCentre = Vec3::Zero();
+  int vertices = 0;
+};
+VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall);
+
 }  // namespace idem::narrowphase
