@@ -10,6 +10,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 PACKAGES=(
   # toolchain
   build-essential cmake git pkg-config
+  # unpacking the OpenFOAM source package (prepare-headers.sh: tar -xj)
+  bzip2 xz-utils
   # DEM: Debian's LIGGGHTS 3.8 and its MPI
   liggghts libliggghts-dev libopenmpi-dev openmpi-bin
   # core: linear algebra and exact convex hulls
