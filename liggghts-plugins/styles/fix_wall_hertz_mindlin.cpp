@@ -95,9 +95,7 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       parseServo(narg, arg, iarg);
     } else if (!strcmp(key, "permeable")) {
       if (iarg + 1 >= narg) fail("keyword permeable needs an OPENING (a length) or 'sealed'");
-      opening_ = strcmp(arg[iarg + 1], "sealed") ? force->numeric(FLERR, arg[iarg + 1]) : -1.0;
-      if (strcmp(arg[iarg + 1], "sealed") && !(opening_ > 0.0)) fail("permeable OPENING must be > 0");
-      if (primitive_ == Primitive::ZCylinder) fail("permeable applies to planes only");
+      setOpening(arg[iarg + 1], (std::string(style) + ": permeable").c_str());
       iarg += 2;
     } else {
       fail(std::string("unknown keyword '") + key +
@@ -156,11 +154,20 @@ int FixWallHertzMindlin::modify_param(int narg, char** arg) {
   // fix_modify ID permeable OPENING | fix_modify ID permeable sealed
   if (strcmp(arg[0], "permeable")) return 0;
   if (narg < 2) error->all(FLERR, "fix_modify permeable needs an OPENING or 'sealed'");
-  if (primitive_ == Primitive::ZCylinder) error->all(FLERR, "fix_modify permeable: planes only");
-  opening_ = strcmp(arg[1], "sealed") ? force->numeric(FLERR, arg[1]) : -1.0;
-  if (strcmp(arg[1], "sealed") && !(opening_ > 0.0))
-    error->all(FLERR, "fix_modify permeable: OPENING must be > 0");
+  setOpening(arg[1], "fix_modify permeable");
   return 2;
+}
+
+void FixWallHertzMindlin::setOpening(const char* value, const char* context) {
+  // one place for both the fix keyword and fix_modify: OPENING > 0, or 'sealed'
+  auto fail = [&](const char* what) {
+    const std::string msg = std::string(context) + ": " + what;
+    error->all(FLERR, msg.c_str());
+  };
+  if (primitive_ == Primitive::ZCylinder) fail("applies to planes only");
+  const bool sealed = !strcmp(value, "sealed");
+  opening_ = sealed ? -1.0 : force->numeric(FLERR, value);
+  if (!sealed && !(opening_ > 0.0)) fail("OPENING must be > 0");
 }
 
 double FixWallHertzMindlin::particleSize(int i) const { return 2.0 * atom->radius[i]; }

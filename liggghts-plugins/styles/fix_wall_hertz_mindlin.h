@@ -54,6 +54,7 @@ class FixWallHertzMindlin : public Fix {
 
  private:
   void parseServo(int narg, char** arg, int& iarg);
+  void setOpening(const char* value, const char* context);
   int axis() const;  // 0, 1, 2 for x/y/zplane
 
   Primitive primitive_ = Primitive::ZPlane;

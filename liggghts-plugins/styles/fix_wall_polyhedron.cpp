@@ -46,7 +46,7 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
   } else {
     const np::PlaneWall wall{point, normal};
     result = np::planeContact(body, wall);
-    if (!result.colliding()) return false;
+    if (!result.colliding()) return false;  // before summing the corner springs
     // The penetrating corners as a sum of Hertz springs (a potential force: energy is kept, and
     // a face resting on the wall shares its load among its corners): the law sees the depth
     // whose Hertz force is the total, acting at the load centre moved to the mid-plane.
