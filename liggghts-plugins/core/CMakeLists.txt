@@ -17,4 +17,5 @@ target_include_directories(idem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 target_link_libraries(idem_core PUBLIC Eigen3::Eigen PRIVATE ${GMP_LIBRARY} ${MPFR_LIBRARY})
-target_compile_options(idem_core PRIVATE -Wall -Wextra)
+# No errno from sqrt: the checks and their libm fall-back calls sat on every contact's path.
+target_compile_options(idem_core PRIVATE -Wall -Wextra -fno-math-errno)

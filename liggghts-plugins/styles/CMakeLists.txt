@@ -11,7 +11,7 @@ target_include_directories(idem_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LIGG
 # with 32-bit tags: define none of those, or class layouts differ from the library's.
 target_compile_definitions(idem_styles PRIVATE IDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(idem_styles PUBLIC idem_core MPI::MPI_CXX ${LIGGGHTS_LIBRARY})
-target_compile_options(idem_styles PRIVATE -Wall)
+target_compile_options(idem_styles PRIVATE -Wall -fno-math-errno)
 
 add_executable(liggghts-idem liggghts_idem.cpp)
 target_link_libraries(liggghts-idem PRIVATE idem_styles ${CMAKE_DL_LIBS})

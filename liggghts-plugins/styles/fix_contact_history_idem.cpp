@@ -55,6 +55,7 @@ void FixContactHistoryIdem::grow_arrays(int nmax) {
                "contacthistory/idem:values");
   for (int i = nmax_; i < nmax; ++i) npartner_[i] = 0;
   nmax_ = nmax;
+  ++generation_;
 }
 
 void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
@@ -83,23 +84,29 @@ void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
                   &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_]);
     }
   comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
+  ++generation_;
+}
+
+long FixContactHistoryIdem::recordIndex(int i, tagint partner, bool create) {
+  const long first = static_cast<long>(i) * capacity_;
+  const tagint* p = &partner_[first];
+  for (int k = 0; k < npartner_[i]; ++k)
+    if (p[k] == partner) {
+      stamp_[first + k] = sweep_;
+      return first + k;
+    }
+  if (!create) return -1;
+  if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
+  const long index = static_cast<long>(i) * capacity_ + npartner_[i]++;
+  partner_[index] = partner;
+  stamp_[index] = sweep_;
+  std::fill_n(&values_[index * historySize_], historySize_, 0.0);
+  return index;
 }
 
 double* FixContactHistoryIdem::find(int i, tagint partner, bool create) {
-  tagint* p = &partner_[static_cast<size_t>(i) * capacity_];
-  for (int k = 0; k < npartner_[i]; ++k)
-    if (p[k] == partner) {
-      stamp_[i * capacity_ + k] = sweep_;
-      return &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
-    }
-  if (!create) return nullptr;
-  if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
-  const int k = npartner_[i]++;
-  partner_[i * capacity_ + k] = partner;
-  stamp_[i * capacity_ + k] = sweep_;
-  double* v = &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
-  std::fill_n(v, historySize_, 0.0);
-  return v;
+  const long index = recordIndex(i, partner, create);
+  return index < 0 ? nullptr : values(index);
 }
 
 void FixContactHistoryIdem::endSweep() {
@@ -117,11 +124,35 @@ void FixContactHistoryIdem::endSweep() {
       }
       ++kept;
     }
+    if (kept != npartner_[i]) ++generation_;
     npartner_[i] = kept;
   }
 }
 
+void FixContactHistoryIdem::dropStale() {
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i) {
+    int kept = 0;
+    for (int k = 0; k < npartner_[i]; ++k) {
+      const size_t from = static_cast<size_t>(i) * capacity_ + k;
+      const double* v = &values_[from * historySize_];
+      if (stamp_[from] != sweep_ || std::all_of(v, v + historySize_, [](double x) { return x == 0.0; }))
+        continue;
+      const size_t to = static_cast<size_t>(i) * capacity_ + kept;
+      if (to != from) {
+        partner_[to] = partner_[from];
+        stamp_[to] = stamp_[from];
+        std::copy_n(v, historySize_, &values_[to * historySize_]);
+      }
+      ++kept;
+    }
+    npartner_[i] = kept;
+  }
+  ++generation_;
+}
+
 void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
+  ++generation_;
   npartner_[j] = npartner_[i];
   std::copy_n(&partner_[static_cast<size_t>(i) * capacity_], npartner_[i],
               &partner_[static_cast<size_t>(j) * capacity_]);
@@ -131,7 +162,10 @@ void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
               npartner_[i] * historySize_, &values_[static_cast<size_t>(j) * capacity_ * historySize_]);
 }
 
-void FixContactHistoryIdem::set_arrays(int i) { npartner_[i] = 0; }
+void FixContactHistoryIdem::set_arrays(int i) {
+  npartner_[i] = 0;
+  ++generation_;
+}
 
 int FixContactHistoryIdem::pack_exchange(int i, double* buf) {
   int m = 0;
@@ -147,6 +181,7 @@ int FixContactHistoryIdem::pack_exchange(int i, double* buf) {
 int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
   int m = 0;
   const int n = static_cast<int>(ubuf(buf[m++]).i);
+  ++generation_;
   while (n > capacity_) growPartnerCapacity(2 * capacity_);
   npartner_[nlocal] = n;
   for (int k = 0; k < n; ++k) {

@@ -19,9 +19,13 @@ namespace LAMMPS_NS {
 /// whichever rank owns each atom; it migrates with the atom (pack_exchange) and survives
 /// neighbour-list rebuilds without any help from the neighbour list.
 ///
-/// Use from a force loop (newton off):  beginSweep(); for each touching pair
-/// find(i, tag_j, true) ... ; endSweep() erases records that were not touched in the sweep
-/// (contacts that opened).
+/// Use from a force loop (newton off), either
+///  * beginSweep(); for each touching pair find(i, tag_j, true) ...; endSweep() erases the
+///    records that were not visited in the sweep (contacts that opened) — the walls do this;
+///  * or, with records reached through indices cached per neighbour-list entry (the pair
+///    styles): dropStale() after each neighbour-list build, beginSweep(); for each pair
+///    recordIndex()/values()/markVisited(), zeroing the records of contacts that opened.
+///    Cached indices are valid while generation() is unchanged.
 class FixContactHistoryIdem : public Fix {
  public:
   FixContactHistoryIdem(class LAMMPS*, int, char**);
@@ -41,14 +45,22 @@ class FixContactHistoryIdem : public Fix {
   /// zeroed record is made when there is none. Returns nullptr if absent and !create.
   /// Creating a record may move all records (storage grows): earlier pointers become invalid.
   double* find(int i, tagint partner, bool create);
+  /// Index of the record of local atom i with `partner` (values(index) are its doubles), -1 if
+  /// absent and !create. Creating may grow the storage (generation() changes).
+  long recordIndex(int i, tagint partner, bool create);
+  double* values(long index) { return &values_[index * historySize_]; }
+  void markVisited(long index) { stamp_[index] = sweep_; }
+  /// Erases the records not visited in the last sweep and those whose values are all zero
+  /// (a zeroed record is an opened contact kept in place between neighbour-list builds).
+  void dropStale();
+  /// Changes whenever records may have moved (storage grown, compacted, atoms copied).
+  unsigned generation() const { return generation_; }
   /// Makes room for one more record of atom i, so that the next find(i, ., true) moves nothing.
   void reserveOne(int i) {
     if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
   }
   /// Erases the records of local atoms that find() did not visit since beginSweep().
   void endSweep();
-  /// Number of contacts (records) of local atom i.
-  int contactCount(int i) const { return npartner_[i]; }
 
  private:
   void growPartnerCapacity(int newCapacity);
@@ -57,6 +69,7 @@ class FixContactHistoryIdem : public Fix {
   int capacity_ = 0;  // records per atom
   int nmax_ = 0;
   int sweep_ = 0;
+  unsigned generation_ = 0;
   int* npartner_ = nullptr;
   tagint* partner_ = nullptr;  // [nmax_ * capacity_]
   int* stamp_ = nullptr;       // sweep that last visited the record

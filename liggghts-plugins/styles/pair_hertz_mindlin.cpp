@@ -170,37 +170,79 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
   const bool keepsGeometry = geometryHistorySize() > 0;
   const int historySize = history_->historySize();
   if (recordContacts_) contacts_.clear();
-  history_->beginSweep();
   const int inum = list->inum;
   const int* ilist = list->ilist;
+
+  // After a neighbour-list build (atoms may have moved between ranks, been sorted, inserted or
+  // deleted): erase the records of contacts that opened, forget the cached indices.
+  if (neighbor->ncalls != cachedBuild_) {
+    cachedBuild_ = neighbor->ncalls;
+    history_->dropStale();
+    long entries = 0;
+    for (int ii = 0; ii < inum; ++ii) entries += list->numneigh[ilist[ii]];
+    entryRecords_.resize(entries);
+  }
+  if (history_->generation() != cachedGeneration_) {
+    std::fill(entryRecords_.begin(), entryRecords_.end(), EntryRecords{kUnknown, kUnknown});
+    cachedGeneration_ = history_->generation();
+  }
+  history_->beginSweep();
+
+  long entry = 0;
   for (int ii = 0; ii < inum; ++ii) {
     const int i0 = ilist[ii];
     const int* jlist = list->firstneigh[i0];
     const int jnum = list->numneigh[i0];
-    for (int jj = 0; jj < jnum; ++jj) {
+    for (int jj = 0; jj < jnum; ++jj, ++entry) {
       const int j0 = jlist[jj] & NEIGHMASK;
-      // Quick reject before any other work: bounding spheres apart.
-      const double dx = x[i0][0] - x[j0][0], dy = x[i0][1] - x[j0][1], dz = x[i0][2] - x[j0][2];
-      const double radsum = radius[i0] + radius[j0];
-      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) continue;
-
+      EntryRecords& records = entryRecords_[entry];
       // Canonical order (lower tag first): every rank that sees this pair computes the same
       // bits, so 1 and N ranks give the same physics and both atoms' records stay identical.
       const bool swapped = tag[j0] < tag[i0];
       const int a = swapped ? j0 : i0;
       const int b = swapped ? i0 : j0;
       const bool localA = a < nlocal, localB = b < nlocal;
+      // An opened contact: its records are zeroed in place (erased at the next list build).
+      auto closeRecords = [&]() {
+        if (records.a == kAbsent) return;
+        if (records.a == kUnknown) {  // a record from before the list build may be live
+          records.a = localA ? history_->recordIndex(a, tag[b], false) : -1;
+          records.b = localB ? history_->recordIndex(b, tag[a], false) : -1;
+        }
+        if (records.a >= 0) std::fill_n(history_->values(records.a), historySize, 0.0);
+        if (records.b >= 0) std::fill_n(history_->values(records.b), historySize, 0.0);
+        records = {kAbsent, kAbsent};
+      };
+
+      // Quick reject before any other work: bounding spheres apart.
+      const double dx = x[i0][0] - x[j0][0], dy = x[i0][1] - x[j0][1], dz = x[i0][2] - x[j0][2];
+      const double radsum = radius[i0] + radius[j0];
+      if (dx * dx + dy * dy + dz * dz >= radsum * radsum) {
+        closeRecords();
+        continue;
+      }
 
       // Styles that keep geometry state (e.g. a warm start) hold a record while the bounding
       // spheres overlap; the others only while the bodies touch.
       double* recordA = nullptr;
       double* recordB = nullptr;
       auto openRecords = [&]() {
-        // Room first: creating a record may grow the storage, which would move the other one.
-        if (localA) history_->reserveOne(a);
-        if (localB) history_->reserveOne(b);
-        recordA = localA ? history_->find(a, tag[b], true) : nullptr;
-        recordB = localB ? history_->find(b, tag[a], true) : nullptr;
+        if (records.a < -1) {  // unknown or absent: find or create both
+          // Room first: creating a record may grow the storage and move every record.
+          if (localA) history_->reserveOne(a);
+          if (localB) history_->reserveOne(b);
+          if (history_->generation() != cachedGeneration_) {
+            std::fill(entryRecords_.begin(), entryRecords_.end(), EntryRecords{kUnknown, kUnknown});
+            cachedGeneration_ = history_->generation();
+          }
+          records.a = localA ? history_->recordIndex(a, tag[b], true) : -1;
+          records.b = localB ? history_->recordIndex(b, tag[a], true) : -1;
+        } else {
+          if (records.a >= 0) history_->markVisited(records.a);
+          if (records.b >= 0) history_->markVisited(records.b);
+        }
+        recordA = records.a >= 0 ? history_->values(records.a) : nullptr;
+        recordB = records.b >= 0 ? history_->values(records.b) : nullptr;
       };
       if (keepsGeometry) openRecords();
       double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + TangentialHistory::kSize : nullptr;
@@ -211,7 +253,10 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
         if (!touching) std::fill_n(recordA ? recordA : recordB, TangentialHistory::kSize, 0.0);
         if (other) std::copy_n(recordA, historySize, other);
       }
-      if (!touching) continue;
+      if (!touching) {
+        if (!keepsGeometry) closeRecords();
+        continue;
+      }
       if (!keepsGeometry) openRecords();
 
       const TangentialHistory previous = TangentialHistory::fromArray(recordA ? recordA : recordB);
@@ -254,7 +299,6 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       }
     }
   }
-  history_->endSweep();
 }
 
 bool PairHertzMindlin::contactOf(int a, int b, double* /*geometryHistory*/,

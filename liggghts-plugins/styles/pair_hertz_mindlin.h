@@ -67,7 +67,20 @@ class PairHertzMindlin : public Pair {
   FixContactHistoryIdem* history_ = nullptr;
   std::vector<double> maxRadius_;
   bool recordContacts_ = false;
-  std::vector<ContactOutput> contacts_;  // per type, of present and future (inserted) particles
+  std::vector<ContactOutput> contacts_;
+
+  // Record indices of each neighbour-list entry's contact, so that a step does not search the
+  // atoms' partner lists: kUnknown after a neighbour-list build or a history relayout,
+  // kAbsent when the pair has no live record, else the records on atoms a and b (-1 for a
+  // ghost). Valid for the build counted by cachedBuild_ and the history generation
+  // cachedGeneration_.
+  struct EntryRecords {
+    long a, b;
+  };
+  static constexpr long kUnknown = -2, kAbsent = -3;
+  std::vector<EntryRecords> entryRecords_;
+  bigint cachedBuild_ = -1;
+  unsigned cachedGeneration_ = 0;
 };
 
 }  // namespace LAMMPS_NS

@@ -13,23 +13,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-double cubeRootOfUnitInterval(double x) {
-  // libm's cbrt (frexp/ldexp/scalbn) was a sixth of the contact cost in the sphere benchmark.
-  // On [0, 1]: a bit-level first guess (the exponent divided by 3, Kahan's constant), two
-  // Halley steps (cubic convergence: ~5 % -> 1e-4 -> 1e-13) and one Newton step (-> rounding).
-  if (!(x > 2.2250738585072014e-308)) return 0.0;  // 0, subnormals (theta = 0: the spring is exhausted)
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  bits = bits / 3 + 0x2A9F7893782DA1CEULL;
-  double y;
-  std::memcpy(&y, &bits, sizeof y);
-  for (int k = 0; k < 2; ++k) {
-    const double y3 = y * y * y;
-    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
-  }
-  return y - (y * y * y - x) / (3.0 * y * y);
-}
-
 double tsujiDampingRatio(double restitution) {
   if (!(restitution > 0.0) || restitution > 1.0)
     throw std::invalid_argument("coefficientRestitution must lie in (0, 1], got " +
@@ -141,20 +124,31 @@ TangentialHistory TangentialHistory::fromArray(const double* in) {
 
 namespace {
 
-/// Elastic part K_H s^{3/2} and total Hertz force of eqs. 5-7, sharing the square roots.
+constexpr double kSqrt5 = 2.23606797749978969641;
+
+/// Hertz force of eqs. 5-7 with two square roots: the normal stiffness
+/// k_n = K_H s^{1/2} = 4/3 E* sqrt(R* s), the elastic load P = k_n s = K_H s^{3/2}, and the
+/// dashpot C_H s^{1/4} = sqrt(5) eta sqrt(m* K_H) s^{1/4} = sqrt(5) eta sqrt(m* k_n).
 struct NormalForce {
-  double elastic;
-  double total;
+  double stiffness;  ///< k_n
+  double elastic;    ///< P
+  double total;      ///< F_n
 };
-NormalForce normalForce(double overlap, double overlapRate, double equivalentRadius,
-                        double effectiveMass, const PairParameters& p) {
-  const double kH = 4.0 / 3.0 * p.reducedModulus * std::sqrt(equivalentRadius);  // eq. 6
-  const double cH = std::sqrt(5.0) * p.dampingRatio * std::sqrt(effectiveMass * kH);  // eq. 7
-  const double root4 = std::sqrt(std::sqrt(overlap));
-  const double elastic = kH * overlap * root4 * root4;
-  double total = elastic + cH * root4 * overlapRate;  // eq. 5 (s^{3/2}, s^{1/4})
+inline NormalForce normalForce(double overlap, double overlapRate, double equivalentRadius,
+                               double effectiveMass, const PairParameters& p) {
+  const double kn = 4.0 / 3.0 * p.reducedModulus * std::sqrt(equivalentRadius * overlap);
+  const double elastic = kn * overlap;
+  double total = elastic + kSqrt5 * p.dampingRatio * std::sqrt(effectiveMass * kn) * overlapRate;
   if (p.limitForce && total < 0.0) total = 0.0;
-  return {elastic, total};
+  return {kn, elastic, total};
+}
+
+/// 1/sqrt(1 - c2) for the rescaling of a unit-length direction whose component c along the
+/// new normal was removed (c2 = c^2). The normal turns by a tiny angle per step, so the
+/// series (error 5/16 c2^3 < 4e-17 for c2 < 1e-5) almost always replaces sqrt and division.
+inline double inverseCosine(double c2) {
+  if (c2 < 1e-5) return 1.0 + c2 * (0.5 + 0.375 * c2);
+  return 1.0 / std::sqrt(1.0 - c2);
 }
 
 }  // namespace
@@ -172,8 +166,8 @@ namespace {
 /// a displacement `advance` >= 0 (normalised by s_tau,max). Returns the new normalised force;
 /// sets `theta`, the tangent-stiffness factor (1 - used)^{1/3} at the start of the step
 /// (Thornton 1991), and `slipped` when the branch is exhausted (gross sliding).
-double advanceBranch(double f, double f0, double scale, double advance, double& theta,
-                     bool& slipped) {
+inline double advanceBranch(double f, double f0, double scale, double advance, double& theta,
+                            bool& slipped) {
   // virgin: f - f0 = scale (1 - zeta^{3/2}) with zeta = 1 - s/(scale s_max)   (eq. 11-12)
   const double used = std::clamp((f - f0) / scale, 0.0, 1.0);
   theta = cubeRootOfUnitInterval(1.0 - used);            // one cube root serves both
@@ -203,37 +197,68 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
     out.history = TangentialHistory();  // no friction, or no load: nothing to remember
     return out;
   }
-  const double sMax = maxTangentialDisplacement(k.overlap, p.staticFriction, p);  // eq. 14
-  const double kt0 = 1.5 * muP / sMax;  // = initialTangentialStiffness()
+  // s_tau,max = mu s_n / poissonFactor (eq. 14), so 1/s_tau,max = poissonFactor k_n / (mu P)
+  // and k_t0 = 3/2 mu P / s_tau,max = 3/2 poissonFactor k_n: one division for all three.
+  const double inverseMuP = 1.0 / muP;
+  const double inverseSMax = p.poissonFactor * hertz.stiffness * inverseMuP;
+  const double kt0 = 1.5 * p.poissonFactor * hertz.stiffness;
 
   TangentialHistory h = history;
-  // Keep the spring and the turning axis in the current tangent plane (the frame turns).
+  // Keep the spring in the current tangent plane with its magnitude (the frame turns).
   Vec3 q = h.springForce;
-  const double qMag = q.norm();
-  q -= q.dot(n) * n;
-  if (const double m = q.norm(); m > 0.0) q *= qMag / m;
-  Vec3 axis = h.turningAxis - h.turningAxis.dot(n) * n;
-  if (const double m = axis.norm(); m > 0.0) axis /= m;
+  const double qSquared = q.squaredNorm();
+  double qMag = 0.0;
+  Vec3 qDirection = Vec3::Zero();
+  if (qSquared > 0.0) {
+    qMag = std::sqrt(qSquared);
+    const double inverseQ = 1.0 / qMag;
+    const double c = q.dot(n) * inverseQ;
+    if (c * c < 1.0) {
+      qDirection = (q * inverseQ - c * n) * inverseCosine(c * c);
+      q = qMag * qDirection;
+    } else {  // the spring lies along the normal: nothing of it is left in the plane
+      q = Vec3::Zero();
+      qMag = 0.0;
+    }
+  }
 
   const Vec3 vt = k.relativeVelocity - vn * n;
   const Vec3 ds = vt * dt;  // increment of s_tau
 
   // Direction along which the 1-D Masing rules act: the turning axis once unloading has begun,
   // the spring's own direction (or the motion's, from rest) on the virgin curve.
+  Vec3 axis;
+  double f;                    // normalised spring force along the axis
+  Vec3 qPerp = Vec3::Zero();   // spring force across the axis
+  const double axisNormal = h.turningAxis.dot(n);
+  const bool onVirginCurve =
+      h.state == TangentialHistory::VirginLoading || h.state == TangentialHistory::Sliding;
+  if (!onVirginCurve && !(axisNormal * axisNormal < 1.0))
+    h.state = TangentialHistory::VirginLoading;  // the turning axis left the plane: start afresh
   if (h.state == TangentialHistory::VirginLoading || h.state == TangentialHistory::Sliding) {
-    if (q.squaredNorm() > 0.0)
-      axis = q.normalized();
-    else if (ds.squaredNorm() > 0.0)
-      axis = ds.normalized();
+    if (qMag > 0.0) {
+      axis = qDirection;
+      f = qMag * inverseMuP;
+    } else {
+      const double dsSquared = ds.squaredNorm();
+      if (dsSquared == 0.0) {  // at rest with no spring: nothing happens this step
+        h.springForce = q;
+        out.history = h;
+        return out;
+      }
+      axis = ds / std::sqrt(dsSquared);
+      f = 0.0;
+    }
+  } else {
+    // the stored axis is unit: remove its normal component and restore the length
+    axis = (h.turningAxis - axisNormal * n) * inverseCosine(axisNormal * axisNormal);
+    const double qAlong = q.dot(axis);
+    f = qAlong * inverseMuP;
+    qPerp = q - qAlong * axis;
   }
-  if (axis.squaredNorm() == 0.0) {  // at rest with no spring: nothing happens this step
-    out.history = h;
-    return out;
-  }
-  const double along = ds.dot(axis) / sMax;  // normalised displacement along the axis
-  const Vec3 dsPerp = ds - ds.dot(axis) * axis;
-  double f = q.dot(axis) / muP;               // normalised spring force along the axis
-  const Vec3 qPerp = q - q.dot(axis) * axis;
+  const double dsAlong = ds.dot(axis);
+  const double along = dsAlong * inverseSMax;  // normalised displacement along the axis
+  const Vec3 dsPerp = ds - dsAlong * axis;
 
   bool slipped = false;
   double theta = 1.0;
@@ -279,17 +304,16 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
   q = f * muP * axis + qPerp + kt * dsPerp;
 
   // Tangential dashpot of eq. 11: eta_tau zeta^{1/4} sqrt(6 mu F_n m*/s_max) = 2 eta_tau sqrt(m* k_t).
-  const Vec3 damping = 2.0 * p.tangentialDampingRatio * std::sqrt(k.effectiveMass * kt) * vt;
-  Vec3 ft = -q - damping;
+  Vec3 ft = -q - (2.0 * p.tangentialDampingRatio * std::sqrt(k.effectiveMass * kt)) * vt;
 
   // Coulomb limit: static while sticking, dynamic once sliding.
   const double stick = p.staticFriction * coulomb;
   const double slide = p.dynamicFriction * coulomb;
   const double limit = history.state == TangentialHistory::Sliding ? slide : stick;
-  const double ftMag = ft.norm();
-  if (slipped || ftMag > limit) {
+  const double ftSquared = ft.squaredNorm();
+  if (slipped || ftSquared > limit * limit) {
     // gross sliding: Coulomb's mu_d F_n along the trial force (the exhausted spring included)
-    if (ftMag > 0.0) ft *= slide / ftMag;
+    if (ftSquared > 0.0) ft *= slide / std::sqrt(ftSquared);
     q = -ft;  // the spring carries the sliding force; the dashpot is dropped while sliding
     h.state = TangentialHistory::Sliding;
     out.sliding = true;

@@ -5,26 +5,6 @@
 
 namespace idem::contact {
 
-std::optional<Contact> sphereSphereContact(const BodyState& i, double radiusI, const BodyState& j,
-                                           double radiusJ) {
-  const Vec3 d = i.position - j.position;
-  const double radiusSum = radiusI + radiusJ;
-  const double distSq = d.squaredNorm();
-  if (distSq >= radiusSum * radiusSum || distSq == 0.0) return std::nullopt;
-  const double dist = std::sqrt(distSq);
-  Contact c;
-  ContactKinematics& k = c.kinematics;
-  k.normal = d / dist;
-  k.overlap = radiusSum - dist;
-  c.leverI = -(radiusI - 0.5 * k.overlap) * k.normal;
-  c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
-  k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
-                       (j.velocity + j.angularVelocity.cross(c.leverJ));
-  k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
-  k.effectiveMass = effectiveMass(i.mass, j.mass);
-  return c;
-}
-
 std::optional<Contact> sphereWallContact(const BodyState& i, double radiusI, const Vec3& wallPoint,
                                          const Vec3& wallNormal, const Vec3& wallVelocity) {
   const double gap = (i.position - wallPoint).dot(wallNormal);

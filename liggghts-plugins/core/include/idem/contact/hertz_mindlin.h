@@ -24,6 +24,8 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace idem::contact {
 
@@ -74,8 +76,24 @@ inline double effectiveMass(double massI, double massJ) {
 }
 
 /// x^{1/3} for x in [0, 1] (the Mindlin–Deresiewicz stiffness factor), to a few ulp of
-/// std::cbrt and several times cheaper; 0 for x <= 0.
-double cubeRootOfUnitInterval(double x);
+/// std::cbrt and several times cheaper; 0 for x <= 0. Inline: it is on every contact's path.
+inline double cubeRootOfUnitInterval(double x) {
+  // libm's cbrt (frexp/ldexp/scalbn) was a sixth of the contact cost in the sphere benchmark.
+  // On [0, 1]: a bit-level first guess (the exponent divided by 3, Kahan's constant), two
+  // Halley steps (cubic convergence: ~5 % -> 1e-4 -> 1e-13) and one Newton step (-> rounding).
+  if (!(x > 2.2250738585072014e-308)) return 0.0;  // 0, subnormals (theta = 0: the spring is exhausted)
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEULL;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int k = 0; k < 2; ++k) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return y - (y * y * y - x) / (3.0 * y * y);
+}
+
 
 /// Damping ratio of eq. 13, the mapping the paper uses for both eta and eta_tau.
 double tsujiDampingRatio(double restitution);

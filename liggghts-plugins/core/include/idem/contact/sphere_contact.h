@@ -2,6 +2,7 @@
 // feeds the contact laws. Same sign convention as hertz_mindlin.h (normal from j to i).
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include "idem/contact/hertz_mindlin.h"
@@ -26,8 +27,26 @@ struct Contact {
 /// Sphere i against sphere j; nothing when they do not overlap. The contact point is the
 /// middle of the overlap (radius - overlap/2 from each centre), as in LIGGGHTS.
 /// Equivalent radius by eq. 10 with L = 2r, effective mass by eq. 9.
-std::optional<Contact> sphereSphereContact(const BodyState& i, double radiusI, const BodyState& j,
-                                           double radiusJ);
+inline std::optional<Contact> sphereSphereContact(const BodyState& i, double radiusI, const BodyState& j,
+                                           double radiusJ) {
+  const Vec3 d = i.position - j.position;
+  const double radiusSum = radiusI + radiusJ;
+  const double distSq = d.squaredNorm();
+  if (distSq >= radiusSum * radiusSum || distSq == 0.0) return std::nullopt;
+  const double dist = std::sqrt(distSq);
+  Contact c;
+  ContactKinematics& k = c.kinematics;
+  k.normal = d / dist;
+  k.overlap = radiusSum - dist;
+  c.leverI = -(radiusI - 0.5 * k.overlap) * k.normal;
+  c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
+  k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
+                       (j.velocity + j.angularVelocity.cross(c.leverJ));
+  k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
+  k.effectiveMass = effectiveMass(i.mass, j.mass);
+  return c;
+}
+
 
 /// Sphere i against a flat wall surface through `wallPoint` with unit `wallNormal` pointing
 /// towards the sphere's side; the wall translates with `wallVelocity`. The wall is rigid with
