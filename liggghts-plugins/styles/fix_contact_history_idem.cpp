@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "atom.h"
@@ -33,14 +34,17 @@ FixContactHistoryIdem::FixContactHistoryIdem(LAMMPS* lmp, int narg, char** arg)
     if (capacity_ < 1) error->all(FLERR, "fix contacthistory/idem: capacity must be >= 1");
   }
   create_attribute = 1;
+  restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
+  atom->add_callback(1);
   for (int i = 0; i < atom->nmax; ++i) npartner_[i] = 0;
   comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
 }
 
 FixContactHistoryIdem::~FixContactHistoryIdem() {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(npartner_);
   memory->destroy(partner_);
   memory->destroy(stamp_);
@@ -191,6 +195,35 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
     for (int d = 0; d < historySize_; ++d) v[d] = buf[m++];
   }
   return m;
+}
+
+// Restart record of one atom: [count, historySize, npartner, (partner, values...) x npartner].
+int FixContactHistoryIdem::size_restart(int i) { return 3 + npartner_[i] * (1 + historySize_); }
+
+int FixContactHistoryIdem::maxsize_restart() {
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, npartner_[i]);
+  return 3 + most * (1 + historySize_);
+}
+
+int FixContactHistoryIdem::pack_restart(int i, double* buf) {
+  buf[0] = size_restart(i);
+  buf[1] = historySize_;
+  return 2 + pack_exchange(i, buf + 2);
+}
+
+void FixContactHistoryIdem::unpack_restart(int nlocal, int nth) {
+  double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  if (static_cast<int>(extra[m + 1]) != historySize_) {
+    const std::string msg = std::string("fix contacthistory/idem ") + id + ": the restart file holds " +
+                            std::to_string(static_cast<int>(extra[m + 1])) +
+                            " history values per contact, this style needs " +
+                            std::to_string(historySize_) + " (the contact style changed)";
+    error->one(FLERR, msg.c_str());
+  }
+  unpack_exchange(nlocal, extra + m + 2);
 }
 
 double FixContactHistoryIdem::memory_usage() {

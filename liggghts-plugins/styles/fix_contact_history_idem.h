@@ -38,6 +38,12 @@ class FixContactHistoryIdem : public Fix {
   int pack_exchange(int, double*) override;
   int unpack_exchange(int, double*) override;
   double memory_usage() override;
+  // write_restart / read_restart: the records come back when the pair or wall style that owns
+  // this fix is defined again (it recreates the fix under the same ID).
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
   int historySize() const { return historySize_; }
   void beginSweep() { ++sweep_; }

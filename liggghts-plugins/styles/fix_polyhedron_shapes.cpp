@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -154,7 +155,10 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
   create_attribute = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
+  atom->add_callback(1);
   atom->add_callback(2);
+  restart_global = 1;
+  restart_peratom = 1;
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
   comm->maxexchange_fix = std::max(comm->maxexchange_fix, static_cast<int>(kColumns));
 
@@ -178,6 +182,7 @@ FixPolyhedronShapes::FixPolyhedronShapes(LAMMPS* lmp, int narg, char** arg) : Fi
 
 FixPolyhedronShapes::~FixPolyhedronShapes() {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   atom->delete_callback(id, 2);
   memory->destroy(state_);
 }
@@ -281,6 +286,62 @@ int FixPolyhedronShapes::pack_exchange(int i, double* buf) {
 int FixPolyhedronShapes::unpack_exchange(int nlocal, double* buf) {
   std::copy_n(buf, static_cast<int>(kColumns), state_[nlocal]);
   return kColumns;
+}
+
+std::string FixPolyhedronShapes::templateSignature() const {
+  // Name, corner count and bounding/equivalent radius of each template: equal signatures mean
+  // equal unit shapes in practice (the seeds and box sides are not all in the names).
+  std::string all;
+  for (size_t t = 0; t < templates_.size(); ++t) {
+    char line[256];
+    snprintf(line, sizeof(line), "'%s' %zu vertices ratio %.12g; ", templateNames_[t].c_str(),
+             templates_[t]->vertices().size(), 2.0 * templates_[t]->boundingRadius());
+    all += line;
+  }
+  return all;
+}
+
+void FixPolyhedronShapes::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  const std::string names = templateSignature();
+  const int size = static_cast<int>(names.size()) + 1;
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(names.c_str(), 1, size, fp);
+}
+
+void FixPolyhedronShapes::restart(char* buf) {
+  const std::string before(buf), now = templateSignature();
+  if (before != now) {
+    const std::string msg = std::string(kStyle) + " " + id +
+                            ": the shape templates differ from those in the restart file (there: " +
+                            before + " here: " + now + "); define the same templates in the same order";
+    error->all(FLERR, msg.c_str());
+  }
+}
+
+int FixPolyhedronShapes::pack_restart(int i, double* buf) {
+  buf[0] = kColumns + 1;  // LAMMPS convention: the count, itself included
+  std::copy_n(state_[i], static_cast<int>(kColumns), buf + 1);
+  return kColumns + 1;
+}
+
+void FixPolyhedronShapes::unpack_restart(int nlocal, int nth) {
+  const double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  if (static_cast<int>(extra[m]) != kColumns + 1)
+    error->one(FLERR, "fix polyhedron/shapes: per-atom restart data of another layout");
+  std::copy_n(extra + m + 1, static_cast<int>(kColumns), state_[nlocal]);
+  const int t = templateOf(nlocal);
+  const int expected = typeTemplate_[atom->type[nlocal]];
+  if (t != kUnadopted && t != expected) {
+    const std::string msg = std::string(kStyle) + " " + id + ": atom " +
+                            std::to_string(atom->tag[nlocal]) + " of type " +
+                            std::to_string(atom->type[nlocal]) +
+                            " had template " + std::to_string(t) + " in the restart file, its type now maps to " +
+                            std::to_string(expected) + "; keep the type-to-shape map of the run that wrote it";
+    error->one(FLERR, msg.c_str());
+  }
 }
 
 int FixPolyhedronShapes::pack_border(int n, int* list, double* buf) {

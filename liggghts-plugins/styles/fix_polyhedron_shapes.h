@@ -49,6 +49,15 @@ class FixPolyhedronShapes : public Fix {
   int pack_comm(int, int*, double*, int, int*) override;
   void unpack_comm(int, int, double*) override;
   double memory_usage() override;
+  // write_restart / read_restart: the per-atom state (shape, size, orientation, angular
+  // momentum) is restored when a fix of this style is defined again with the same ID; the
+  // global record (the template names) makes a changed shape list an error.
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return kColumns + 1; }
+  int maxsize_restart() override { return kColumns + 1; }
   /// Global vector: rotational kinetic energy and total angular momentum (world) of the group.
   double compute_vector(int) override;
 
@@ -77,6 +86,7 @@ class FixPolyhedronShapes : public Fix {
 
  private:
   void adopt(int i);
+  std::string templateSignature() const;
 
   std::vector<std::shared_ptr<const idem::shape::ConvexPolyhedron>> templates_;
   std::vector<std::string> templateNames_;

@@ -36,14 +36,18 @@ inline std::optional<Contact> sphereSphereContact(const BodyState& i, double rad
   const double dist = std::sqrt(distSq);
   Contact c;
   ContactKinematics& k = c.kinematics;
-  k.normal = d / dist;
+  k.normal = d * (1.0 / dist);
   k.overlap = radiusSum - dist;
   c.leverI = -(radiusI - 0.5 * k.overlap) * k.normal;
   c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
-  k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
-  k.effectiveMass = effectiveMass(i.mass, j.mass);
+  // Eqs. 9-10 with L = 2r, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j), sharing
+  // one division (the divider was the bottleneck of the sphere force loop).
+  const double massSum = i.mass + j.mass;
+  const double inverse = 1.0 / (radiusSum * massSum);
+  k.equivalentRadius = radiusI * radiusJ * massSum * inverse;
+  k.effectiveMass = i.mass * j.mass * radiusSum * inverse;
   return c;
 }
 
