@@ -2,8 +2,11 @@
 # idemFoam with voidfraction = 1 and no particle sources must reproduce Debian's pisoFoam on the
 # pisoFoam/RAS/cavity tutorial (k-epsilon): all written fields (U, p, phi, k, epsilon, nut) at
 # t = 0.5 and 1 s (200 steps), printed with 17 digits, agree within 1e-12 relative to the
-# field's largest magnitude. Run twice: with an explicit 0/voidfraction (uniform 1) and
-# with none (the default n = 1).
+# field's largest magnitude. Run twice: with an explicit 0/voidfraction (uniform 1, and
+# PISO { cellVelocity momentum; }, pisoFoam's cell velocity) and with none (the default n = 1,
+# where momentum is the default). A third run, idem_n1_flux (voidfraction given, the default
+# cellVelocity flux: U = reconstruct(phi)/n), is a different consistent discretisation: it must
+# agree with pisoFoam to 1e-3 of each field's largest magnitude (discretisation level).
 source "$(dirname "$0")/../idemfoam_lib/common.sh"
 TUT=/usr/share/doc/openfoam-examples/examples/incompressible/pisoFoam/RAS/cavity
 [ -d "$TUT" ] || { echo "FAIL: $TUT missing (apt-get install openfoam-examples)"; exit 1; }
@@ -20,6 +23,8 @@ dimensions [0 0 0 0 0 0 0];
 internalField uniform 1;
 boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }
 FIELD
+cp -r "$SCRATCH/idem_n1" "$SCRATCH/idem_n1_flux"
+foamDictionary "$SCRATCH/idem_n1/system/fvSolution" -entry PISO/cellVelocity -add momentum > /dev/null
 
 t0=$(date +%s.%N)
 run_foam "$ref" pisoFoam
@@ -27,9 +32,10 @@ t1=$(date +%s.%N)
 run_foam "$SCRATCH/idem_n1" "$IDEMFOAM"
 t2=$(date +%s.%N)
 run_foam "$SCRATCH/idem_default" "$IDEMFOAM"
+run_foam "$SCRATCH/idem_n1_flux" "$IDEMFOAM"
 printf 'run time: pisoFoam %.2f s, idemFoam %.2f s\n' "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)"
 
-"$PY" - "$ref" "$SCRATCH/idem_n1" "$SCRATCH/idem_default" <<'PYEOF'
+"$PY" - "$ref" "$SCRATCH/idem_n1" "$SCRATCH/idem_default" "$SCRATCH/idem_n1_flux" <<'PYEOF'
 import sys, os, filecmp
 sys.path.insert(0, os.environ["IDEM_TEST_LIB"])
 import foamfields as ff
@@ -37,6 +43,7 @@ ref, cases = sys.argv[1], sys.argv[2:]
 tol = 1e-12
 ok = True
 for case in cases:
+    tol = 1e-3 if case.endswith("_flux") else 1e-12
     identical = True
     for t in ("0.5", "1"):
         for f in ("U", "p", "phi", "k", "epsilon", "nut"):

@@ -195,6 +195,29 @@ const bool momentumExchange = coupling->exchangesMomentum() || exchangeFieldsGiv
 Info<< "Momentum exchange terms in eq. 2: " << (momentumExchange ? "on" : "off")
     << nl << endl;
 
+// Cell velocity after the pressure correction, PISO { cellVelocity flux | momentum; }:
+//   flux      U = reconstruct(phi)/n, the velocity that the corrected superficial fluxes carry:
+//             continuity holds in every cell, also across a step of n, where pisoFoam's form
+//             keeps an odd-even mode in U and p (tests/integration/idemfoam_voidfraction_step);
+//   momentum  U = HbyA - rAU n grad p, pisoFoam's form (byte for byte pisoFoam with n = 1).
+// Default: flux when n can vary (a voidfraction field in 0/, or a coupling other than none).
+const word cellVelocity
+(
+    piso.dict().lookupOrDefault<word>
+    (
+        "cellVelocity",
+        (voidfractionGiven || coupling->type() != "none") ? "flux" : "momentum"
+    )
+);
+if (cellVelocity != "flux" && cellVelocity != "momentum")
+{
+    FatalIOErrorInFunction(piso.dict())
+        << "cellVelocity " << cellVelocity << " is not known; accepted: flux, momentum"
+        << exit(FatalIOError);
+}
+const bool cellVelocityFromFlux = (cellVelocity == "flux");
+Info<< "Cell velocity after the pressure correction: " << cellVelocity << nl << endl;
+
 // The coupling may have set n for the start time: make the face values and
 // the flux consistent with it.
 checkVoidfraction(voidfraction);

@@ -5,21 +5,22 @@
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf(fvc::interpolate(rAU));
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+// The superficial velocity n HbyA is what is continuous across a step of n (the interstitial
+// HbyA jumps there): interpolate the product, not n_f times the interpolated HbyA, which gave
+// an odd-even pressure and cell velocities off by up to 48 % next to a step
+// (tests/integration/idemfoam_voidfraction_step).
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
-    voidfractionf
-   *(
-        fvc::flux(HbyA)
-        // Rhie-Chow time-derivative correction of ddt(n U): phi.oldTime() vs (n0 U0)_f
-      + rAUf*fvc::ddtCorr(voidfraction, U, phi)
-    )
+    fvc::flux(voidfraction*HbyA)
+    // Rhie-Chow time-derivative correction of ddt(n U): phi.oldTime() vs (n0 U0)_f
+  + voidfractionf*rAUf*fvc::ddtCorr(voidfraction, U, phi)
 );
 
 adjustPhi(phiHbyA, U, p);
 
-// Diffusivity of the pressure equation: n_f^2 rAU_f
-surfaceScalarField rAUnf2("rAUnf2", sqr(voidfractionf)*rAUf);
+// Diffusivity of the pressure equation, (n^2 rAU)_f: n U = n HbyA - n^2 rAU grad p
+surfaceScalarField rAUnf2("rAUnf2", fvc::interpolate(sqr(voidfraction)*rAU));
 
 // Update the pressure BCs to ensure flux consistency (phi_b = n_b U_b . S_f)
 constrainPressure(p, voidfraction, U, phiHbyA, rAUnf2);
@@ -47,6 +48,15 @@ while (piso.correctNonOrthogonal())
 
 #include "idemContinuityErrs.H"
 
-U = HbyA - rAU*voidfraction*fvc::grad(p);
+// Cell velocity (createFields.H, cellVelocity): from the corrected fluxes, or pisoFoam's
+// U = HbyA - rAU n grad p.
+if (cellVelocityFromFlux)
+{
+    U = fvc::reconstruct(phi)/voidfraction;
+}
+else
+{
+    U = HbyA - rAU*voidfraction*fvc::grad(p);
+}
 U.correctBoundaryConditions();
 fvOptions.correct(U);
