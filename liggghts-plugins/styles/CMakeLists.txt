@@ -5,11 +5,15 @@ find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
 
 file(GLOB IDEM_STYLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM IDEM_STYLE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/liggghts_idem.cpp)
+if(NOT IDEM_BUILD_COUPLER)  # fix couple/foam needs the exchange library of foam-coupler/
+  list(REMOVE_ITEM IDEM_STYLE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fix_couple_foam.cpp)
+endif()
 add_library(idem_styles STATIC ${IDEM_STYLE_SOURCES})
 target_include_directories(idem_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${LIGGGHTS_INCLUDE_DIR})
 # Debian's libliggghts was built without SUPERQUADRIC_ACTIVE_FLAG / NONSPHERICAL_ACTIVE_FLAG and
 # with 32-bit tags: define none of those, or class layouts differ from the library's.
-target_compile_definitions(idem_styles PRIVATE IDEM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(idem_styles PRIVATE IDEM_VERSION="${PROJECT_VERSION}"
+                           $<$<NOT:$<BOOL:${IDEM_BUILD_COUPLER}>>:IDEM_WITHOUT_COUPLER>)
 target_link_libraries(idem_styles PUBLIC idem_core MPI::MPI_CXX ${LIGGGHTS_LIBRARY})
 target_compile_options(idem_styles PRIVATE -Wall -fno-math-errno)
 

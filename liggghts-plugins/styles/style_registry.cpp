@@ -5,7 +5,9 @@
 
 #include "compute_pair_idem_local.h"
 #include "fix_contact_history_idem.h"
+#ifndef IDEM_WITHOUT_COUPLER
 #include "fix_couple_foam.h"
+#endif
 #include "fix_nve_polyhedron.h"
 #include "fix_polyhedron_shapes.h"
 #include "fix_vtk_polyhedron.h"
@@ -96,7 +98,9 @@ const FixEntry kFixes[] = {
     {"polyhedron/shapes", &createFix<FixPolyhedronShapes>},
     {"nve/polyhedron", &createFix<FixNVEPolyhedron>},
     {"vtk/polyhedron", &createFix<FixVtkPolyhedron>},
+#ifndef IDEM_WITHOUT_COUPLER
     {"couple/foam", &createFix<FixCoupleFoam>},
+#endif
 };
 
 }  // namespace
