@@ -3,11 +3,13 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "atom.h"
 #include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
+#include "idem/narrowphase/sphere_polyhedron.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -43,10 +45,6 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     lastContactType_ = 0;
     return PairHertzMindlin::contactOf(a, b, geometryHistory, contact);
   }
-  if (polyA != polyB)
-    error->one(FLERR, "pair polyhedron/hertz/mindlin: contacts between a sphere type and a "
-                      "polyhedron type are not implemented yet; make every type a polyhedron "
-                      "or every type a sphere");
   double** x = atom->x;
   auto body = [&](int i) {
     np::Body bi;
@@ -56,15 +54,32 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
     return bi;
   };
-  np::SeparationCache cache = np::SeparationCache::fromArray(geometryHistory);
-  const np::ContactResult result = np::collide(body(a), body(b), narrowPhase_, cache);
-  cache.toArray(geometryHistory);
+  np::ContactResult result;
+  if (polyA && polyB) {
+    np::SeparationCache cache = np::SeparationCache::fromArray(geometryHistory);
+    result = np::collide(body(a), body(b), narrowPhase_, cache);
+    cache.toArray(geometryHistory);
+  } else {
+    // A sphere against a polyhedron, either method: the exact closest point
+    // (sphere_polyhedron.h, the sphere as body i); here a is body i.
+    const int sphere = polyA ? b : a;
+    result = np::spherePolyhedronContact(toVec3(x[sphere]), atom->radius[sphere],
+                                         body(polyA ? a : b));
+    if (polyA) {
+      result.normal = -result.normal;
+      std::swap(result.witnessI, result.witnessJ);
+      std::swap(result.featureI, result.featureJ);
+    }
+  }
   if (!result.colliding()) return false;
   lastContactType_ = static_cast<int>(result.type);
   const BodyState stateA{toVec3(x[a]), toVec3(atom->v[a]), toVec3(atom->omega[a]), atom->rmass[a]};
   const BodyState stateB{toVec3(x[b]), toVec3(atom->v[b]), toVec3(atom->omega[b]), atom->rmass[b]};
-  const auto c = np::makeContact(result, stateA, shapes_->equivalentDiameter(a), stateB,
-                                 shapes_->equivalentDiameter(b));
+  // eq. 10 from the equivalent diameters: a sphere's is its diameter
+  auto diameter = [&](int i, bool poly) {
+    return poly ? shapes_->equivalentDiameter(i) : 2.0 * atom->radius[i];
+  };
+  const auto c = np::makeContact(result, stateA, diameter(a, polyA), stateB, diameter(b, polyB));
   if (!c) return false;
   contact = *c;
   return true;

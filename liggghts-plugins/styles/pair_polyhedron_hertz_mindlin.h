@@ -16,7 +16,8 @@ class FixPolyhedronShapes;
 /// between convex polyhedra, with the seed paper's two-phase contact detection (Fig. 5): the
 /// granular neighbour list on bounding spheres plus the skin finds the related pairs, the
 /// narrow phase (idem::narrowphase, `detection fast|exact`) the true contact. Spheres among
-/// them (types without a shape) use the sphere geometry. Reference:
+/// them (types without a shape) use the sphere geometry with each other and the exact closest
+/// point (spherePolyhedronContact) against a polyhedron. Reference:
 /// docs/pair_polyhedron_hertz_mindlin.md.
 class PairPolyhedronHertzMindlin : public PairHertzMindlin {
  public:
