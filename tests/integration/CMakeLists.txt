@@ -1,8 +1,9 @@
 # Integration tests (label `integration`): each folder tests/integration/<name>/ with a run.sh
 # becomes the CTest test integration.<name>. The scripts find the executables in $LIGGGHTS_IDEM
 # and $IDEMFOAM and must exit non-zero when a check fails, printing what was compared with what
-# (exit 77 = skipped). Folders named idemfoam_* need idemFoam (label `foam` too); the others
-# need liggghts-idem. Folders without run.sh (idemfoam_lib) hold shared helpers.
+# (exit 77 = skipped). Folders named idemfoam_* need idemFoam (label `foam` too); coupled_* and
+# suffusion_* need both programs (labels `foam` and `coupled`); the others need liggghts-idem.
+# Folders without run.sh (idemfoam_lib) hold shared helpers.
 set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;IDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=/usr/share/openfoam")
 if(TARGET liggghts-idem)
   list(APPEND _env "LIGGGHTS_IDEM=$<TARGET_FILE:liggghts-idem>")
@@ -22,6 +23,11 @@ foreach(dir ${IDEM_INTEGRATION_DIRS})
       continue()
     endif()
     set(_labels "integration;foam")
+  elseif(name MATCHES "^(coupled_|suffusion_)")  # coupled runs: both programs
+    if(NOT TARGET idemFoam OR NOT TARGET liggghts-idem)
+      continue()
+    endif()
+    set(_labels "integration;foam;coupled")
   else()
     if(NOT TARGET liggghts-idem)
       continue()

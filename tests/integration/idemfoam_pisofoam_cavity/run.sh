@@ -3,9 +3,9 @@
 # pisoFoam/RAS/cavity tutorial (k-epsilon): all written fields (U, p, phi, k, epsilon, nut) at
 # t = 0.5 and 1 s (200 steps), printed with 17 digits, agree within 1e-12 relative to the
 # field's largest magnitude. Run twice: with an explicit 0/voidfraction (uniform 1, and
-# PISO { cellVelocity momentum; }, pisoFoam's cell velocity) and with none (the default n = 1,
-# where momentum is the default). A third run, idem_n1_flux (voidfraction given, the default
-# cellVelocity flux: U = reconstruct(phi)/n), is a different consistent discretisation: it must
+# PISO { cellVelocity momentum; }, pisoFoam's cell velocity, the default) and with none (the
+# default n = 1). A third run, idem_n1_flux (PISO { cellVelocity flux; }: U = reconstruct(phi)/n),
+# is a different consistent discretisation: it must
 # agree with pisoFoam to 1e-3 of each field's largest magnitude (discretisation level).
 source "$(dirname "$0")/../idemfoam_lib/common.sh"
 TUT=/usr/share/doc/openfoam-examples/examples/incompressible/pisoFoam/RAS/cavity
@@ -25,6 +25,7 @@ boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }
 FIELD
 cp -r "$SCRATCH/idem_n1" "$SCRATCH/idem_n1_flux"
 foamDictionary "$SCRATCH/idem_n1/system/fvSolution" -entry PISO/cellVelocity -add momentum > /dev/null
+foamDictionary "$SCRATCH/idem_n1_flux/system/fvSolution" -entry PISO/cellVelocity -add flux > /dev/null
 
 t0=$(date +%s.%N)
 run_foam "$ref" pisoFoam

@@ -200,15 +200,9 @@ Info<< "Momentum exchange terms in eq. 2: " << (momentumExchange ? "on" : "off")
 //             continuity holds in every cell, also across a step of n, where pisoFoam's form
 //             keeps an odd-even mode in U and p (tests/integration/idemfoam_voidfraction_step);
 //   momentum  U = HbyA - rAU n grad p, pisoFoam's form (byte for byte pisoFoam with n = 1).
-// Default: flux when n can vary (a voidfraction field in 0/, or a coupling other than none).
-const word cellVelocity
-(
-    piso.dict().lookupOrDefault<word>
-    (
-        "cellVelocity",
-        (voidfractionGiven || coupling->type() != "none") ? "flux" : "momentum"
-    )
-);
+// Default momentum: flux diverged within 20 steps on the O-grid of cases/suffusion (not yet
+// understood, docs/idemFoam.md), so it is an option for regular meshes only.
+const word cellVelocity(piso.dict().lookupOrDefault<word>("cellVelocity", "momentum"));
 if (cellVelocity != "flux" && cellVelocity != "momentum")
 {
     FatalIOErrorInFunction(piso.dict())
