@@ -1,0 +1,175 @@
+#!/usr/bin/python3
+"""Analysis of cases/suffusion runs, all shapes side by side (seed paper Figs. 11-15).
+
+    /usr/bin/python3 suffusion_analysis.py OUTDIR [--shapes sphere polyhedron]
+                     [--primary-fraction 0.5 | --primary-depth METRES]
+
+OUTDIR is the folder given to run.sh (one sub-folder per shape with results/). Writes into
+OUTDIR/analysis/:
+  fig12_permeable_fines.csv/.png  cumulative permeable fines (fines below the top filter)
+                                  against time since the start of stage 3, as counts and as a
+                                  percentage of all fines inserted by the end (Fig. 12);
+  zones.csv/.png                  the fines at the end over the zones of Fig. 11: above the top
+                                  filter (accumulation), primary clogging zone (from the top
+                                  filter down to the primary depth), weak clogging and loss zone
+                                  (from there to the bottom filter), out of the bottom filter;
+                                  with the mean height of the fines left in the skeleton (Fig. 15)
+                                  and the skeleton's porosity and height.
+Zone boundary: the primary clogging zone is the upper --primary-fraction of the skeleton
+(default 0.5), or the upper --primary-depth metres. The paper draws the zones (Fig. 11) without
+giving their heights; the boundary is a parameter for that reason.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ZONES = ["above top filter", "primary clogging zone", "weak clogging and loss zone", "out of bottom"]
+
+
+def read_vars(path):
+    """LIGGGHTS 'variable NAME equal VALUE' lines -> dict of floats."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if len(w) >= 4 and w[0] == "variable" and w[2] == "equal":
+                out[w[1]] = float(w[3])
+    return out
+
+
+def read_timeseries(path):
+    rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
+    head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    return {k: data[:, i] for i, k in enumerate(head)}
+
+
+def read_dump(path):
+    """A LIGGGHTS custom dump (one frame) -> dict column -> array."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[i].split()[2:]
+    n = int(lines[3])
+    data = np.array([[float(x) for x in l.split()] for l in lines[i + 1:i + 1 + n]]).reshape(n, len(cols))
+    return {c: data[:, k] for k, c in enumerate(cols)}
+
+
+def equivalent_diameter(d):
+    if "f_shapes[2]" in d:
+        return d["f_shapes[2]"]
+    if "diameter" in d:
+        return d["diameter"]
+    return 2.0 * d["radius"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("outdir")
+    ap.add_argument("--shapes", nargs="+", default=["sphere", "polyhedron"])
+    g = ap.add_mutually_exclusive_group()
+    g.add_argument("--primary-fraction", type=float, default=0.5,
+                   help="primary clogging zone = this upper fraction of the skeleton (default 0.5)")
+    g.add_argument("--primary-depth", type=float, default=None,
+                   help="primary clogging zone = this depth below the top filter [m]")
+    a = ap.parse_args()
+
+    shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
+    if not shapes:
+        sys.exit("suffusion_analysis: no OUTDIR/<shape>/results for %s in %s" % (a.shapes, a.outdir))
+    adir = os.path.join(a.outdir, "analysis")
+    os.makedirs(adir, exist_ok=True)
+
+    series, zones = {}, {}
+    for s in shapes:
+        res = os.path.join(a.outdir, s, "results")
+        v = read_vars(os.path.join(res, "stage2.vars"))
+        ztop, porosity = v["zPlate"], v["POROSITY"]
+        ts = read_timeseries(os.path.join(res, "fines_timeseries.csv"))
+        d = read_dump(os.path.join(res, "fines_end.dump"))
+        fines = d["type"] == 2
+        z = d["z"][fines]
+        deq = equivalent_diameter(d)[fines]
+        depth = a.primary_depth if a.primary_depth is not None else a.primary_fraction * ztop
+        zp = ztop - depth
+        counts = [int(np.sum(z > ztop)), int(np.sum((z <= ztop) & (z > zp))),
+                  int(np.sum((z <= zp) & (z >= 0.0))), int(np.sum(z < 0.0))]
+        inserted = int(ts["inserted"][-1])
+        inside = (z <= ztop) & (z >= 0.0)
+        zones[s] = dict(counts=counts, inserted=inserted, ztop=ztop, zp=zp, porosity=porosity,
+                        lost=int(ts["lost"][-1]), mean_z=float(np.mean(z[inside])) if inside.any() else float("nan"),
+                        mean_d=float(np.mean(deq)) if len(deq) else float("nan"))
+        series[s] = ts
+
+    # Fig. 12: cumulative permeable fines
+    with open(os.path.join(adir, "fig12_permeable_fines.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["shape", "t", "inserted", "permeable", "permeable_percent_of_final_inserted"])
+        for s in shapes:
+            ts, total = series[s], max(zones[s]["inserted"], 1)
+            for t, ins, p in zip(ts["t"], ts["inserted"], ts["permeable"]):
+                w.writerow([s, "%.6g" % t, int(ins), int(p), "%.4f" % (100.0 * p / total)])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in shapes:
+        ts, total = series[s], max(zones[s]["inserted"], 1)
+        ax.plot(ts["t"], 100.0 * ts["permeable"] / total, label=s)
+    ax.set_xlabel("time since the start of the coupled stage [s]")
+    ax.set_ylabel("cumulative permeable fines [% of inserted]")
+    ax.set_title("Fines below the top filter (cf. paper Fig. 12)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(adir, "fig12_permeable_fines.png"), dpi=120)
+    plt.close(fig)
+
+    # Figs. 13-15: zones at the end
+    with open(os.path.join(adir, "zones.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["shape", "zone", "z_low_m", "z_high_m", "count", "percent_of_inserted",
+                    "inserted", "mean_z_in_skeleton_m", "skeleton_height_m", "porosity"])
+        for s in shapes:
+            zs = zones[s]
+            bounds = [(zs["ztop"], float("inf")), (zs["zp"], zs["ztop"]), (0.0, zs["zp"]), (float("-inf"), 0.0)]
+            for name, (lo, hi), c in zip(ZONES, bounds, zs["counts"]):
+                w.writerow([s, name, "%.6g" % lo, "%.6g" % hi, c, "%.3f" % (100.0 * c / max(zs["inserted"], 1)),
+                            zs["inserted"], "%.6g" % zs["mean_z"], "%.6g" % zs["ztop"], "%.4f" % zs["porosity"]])
+    fig, ax = plt.subplots(figsize=(7, 4))
+    width = 0.8 / len(shapes)
+    x = np.arange(len(ZONES))
+    for k, s in enumerate(shapes):
+        zs = zones[s]
+        pct = [100.0 * c / max(zs["inserted"], 1) for c in zs["counts"]]
+        bars = ax.bar(x + (k - (len(shapes) - 1) / 2) * width, pct, width, label=s)
+        for b, c in zip(bars, zs["counts"]):
+            ax.annotate(str(c), (b.get_x() + b.get_width() / 2, b.get_height()), ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(x)
+    ax.set_xticklabels(["above\ntop filter", "primary\nclogging zone", "weak clogging\nand loss zone", "out of\nbottom"], fontsize=8)
+    ax.set_ylabel("fines at the end [% of inserted]")
+    ax.set_title("Distribution of the fines at the end (cf. paper Fig. 13)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(adir, "zones.png"), dpi=120)
+    plt.close(fig)
+
+    print("analysis (%s): zones at the end; primary clogging zone %s" %
+          (adir, ("upper %.3g m" % a.primary_depth) if a.primary_depth is not None
+           else ("upper %.0f %% of the skeleton" % (100 * a.primary_fraction))))
+    print("%-11s %9s %9s %9s %9s %9s %8s %10s %9s" % ("shape", "inserted", "above", "primary", "weak/loss",
+                                                      "out", "lost", "mean z [m]", "porosity"))
+    for s in shapes:
+        zs = zones[s]
+        print("%-11s %9d %9d %9d %9d %9d %8d %10.4f %9.4f" % ((s, zs["inserted"]) + tuple(zs["counts"]) +
+                                                             (zs["lost"], zs["mean_z"], zs["porosity"])))
+        final_perm = series[s]["permeable"][-1]
+        print("%-11s permeable fines at the end: %d of %d (%.1f %%)" % (s, final_perm, zs["inserted"],
+                                                                       100.0 * final_perm / max(zs["inserted"], 1)))
+
+
+if __name__ == "__main__":
+    main()

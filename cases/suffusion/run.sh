@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# The seed paper's suffusion scene, end to end (README.md here): for each shape, stage 1
+# (skeleton generation), stage 2 (consolidation under 100 kPa), stage 3 (coupled suffusion with
+# idemFoam, through idem-run), then the analysis of all shapes side by side.
+#
+#   bash cases/suffusion/run.sh [OUTDIR] [NAME VALUE ...]
+#
+# OUTDIR (default ./output beside this script) gets one folder per shape (cfd/, dem/, results/)
+# and analysis/. NAME VALUE pairs override variables of dem/in.suffusion (e.g. TEND 1.0).
+# Environment: SHAPES ("sphere polyhedron"), SCALE (mini | medium | paper; only mini is tested),
+# AR (1.0, aspect ratio of the polyhedra), NP (1: DEM MPI ranks), LIGGGHTS_IDEM, IDEMFOAM,
+# IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
+# 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
+# process of idem-run).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+out="${1:-$here/output}"; shift || true
+if (( $# % 2 )); then echo "suffusion: overrides come as NAME VALUE pairs" >&2; exit 2; fi
+mkdir -p "$out"; out="$(cd "$out" && pwd)"
+SCALE="${SCALE:-mini}"; SHAPES="${SHAPES:-sphere polyhedron}"; AR="${AR:-1.0}"; NP="${NP:-1}"
+exe="${LIGGGHTS_IDEM:-liggghts-idem}"
+idemrun="${IDEM_RUN:-$(command -v idem-run || true)}"
+[[ -n "$idemrun" && -f "$idemrun" ]] || { echo "suffusion: idem-run not found (set IDEM_RUN)" >&2; exit 2; }
+export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# ---- scales: variables of dem/in.suffusion, and the top of the fluid column -------------------
+# mini: the defaults of in.suffusion (a 30 mm skeleton, fines 0.3 % of the coarse mass, 0.6 s).
+case "$SCALE" in
+  mini)   vars=(); zhi=0.060; samples=16 ;;
+  medium) # untested: the paper's 80 mm skeleton and 40 mm inlet gap, shortened times
+          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.15 TCONS 0.1
+                FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
+                TSEAL 0.2 TIN 2.0 TEND 4.0 INLETGAP 0.036 INLETH 0.008); zhi=0.144; samples=64 ;;
+  paper)  # untested: the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s)
+          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.15 TCONS 0.1 DT 4.0e-7
+                FREEZE 0 DT3 4.0e-7 CFDEVERY 500 EFINE 1.0e8 FINEFRAC 0.05
+                TSEAL 1.0 TIN 6.0 TEND 12.0 INLETGAP 0.036 INLETH 0.008 CHUNK 5000 NPRINT 5000); zhi=0.144; samples=64 ;;
+  *) echo "suffusion: SCALE must be mini, medium or paper (got '$SCALE')" >&2; exit 2 ;;
+esac
+vars+=("$@")
+# the value of a variable for this scale (last override wins), else in.suffusion's default
+value() {
+  local v="" i
+  for ((i = 0; i < ${#vars[@]}; i += 2)); do [[ "${vars[i]}" == "$1" ]] && v="${vars[i+1]}"; done
+  [[ -n "$v" ]] || v="$(awk -v n="$1" '$1 == "variable" && $2 == n && $3 == "index" {print $4; exit}' "$here/dem/in.suffusion")"
+  echo "$v"
+}
+TEND="$(value TEND)"; DT3="$(value DT3)"; CFDEVERY="$(value CFDEVERY)"; USEEP="$(value USEEP)"
+IMPLICIT="$(value IMPLICIT)"
+cfddt="$(awk -v a="$DT3" -v b="$CFDEVERY" 'BEGIN {printf "%.10g", a * b}')"
+nz="$(awk -v z="$zhi" 'BEGIN {printf "%d", (z + 0.024) / 0.012 + 0.5}')"
+
+launch=()
+[[ "$NP" == 1 ]] || launch=(mpirun --allow-run-as-root --oversubscribe -np "$NP")
+stage_time() {  # stage_time TIMINGFILE N: wall seconds of stage N
+  awk -v n="$2" '$1 == "stage" n "_start" {s = $2} $1 == "stage" n "_end" {e = $2}
+                 END {if (s && e) printf "%.0f", e - s; else printf "?"}' "$1"
+}
+
+for shape in $SHAPES; do
+  case "$shape" in sphere|polyhedron) ;; *) echo "suffusion: shape must be sphere or polyhedron (got '$shape')" >&2; exit 2 ;; esac
+  d="$out/$shape"; rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
+  cp -r "$here/cfd" "$d/cfd"
+  # fluid column and times of this scale
+  cat > "$d/cfd/system/meshDims" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; object meshDims; }
+zlo -0.024; zhi $zhi; nz $nz;
+EOF
+  (cd "$d/cfd" && foamDictionary -entry endTime -set "$TEND" system/controlDict > /dev/null &&
+     foamDictionary -entry deltaT -set "$cfddt" system/controlDict > /dev/null &&
+     foamDictionary -entry writeInterval -set "$(awk -v t="$TEND" 'BEGIN {print t / 4}')" system/controlDict > /dev/null &&
+     foamDictionary -entry iDEMCoeffs/voidFractionModel/dividedCoeffs/samples -set "$samples" constant/couplingProperties > /dev/null &&
+     foamDictionary -entry iDEMCoeffs/implicit -set "$IMPLICIT" constant/couplingProperties > /dev/null &&
+     sed -i "s/(0 0 -0.02)/(0 0 -$USEEP)/g" 0/U)
+  if [[ "$shape" == polyhedron ]]; then
+    (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
+  fi
+  split=0; [[ "$shape" == sphere || "${SPLIT_POLY:-1}" == 1 ]] && split=1
+  # the DEM input that idem-run starts: this run's variables, then the scene
+  {
+    echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$AR)"
+    echo "variable SHAPE index $shape"
+    echo "variable AR index $AR"
+    echo "variable CASE index $here/dem"
+    echo "variable OUT index $d/results"
+    for ((i = 0; i < ${#vars[@]}; i += 2)); do echo "variable ${vars[i]} index ${vars[i+1]}"; done
+    # stage 3 restarts from stage 2's files (restart files carry the polyhedra's orientations
+    # and the contact histories); SPLIT_POLY=0 runs the polyhedra's stages in one process
+    if [[ "$split" == 1 ]]; then echo "variable FROM index 3"; else echo "variable FROM index 1"; fi
+    echo "variable TO index 3"
+    echo "include $here/dem/in.suffusion"
+  } > "$d/dem/in.liggghts"
+  start=$(date +%s)
+  if [[ "$split" == 1 ]]; then
+    for s in 1 2; do
+      (cd "$d/dem" && "${launch[@]}" "$exe" -in in.liggghts -var FROM $s -var TO $s \
+         -log "$d/dem/log.stage$s" > "$d/dem/screen.stage$s" 2>&1) \
+        || { tail -20 "$d/dem/screen.stage$s"; echo "suffusion: stage $s failed for $shape (log: $d/dem/screen.stage$s)" >&2; exit 1; }
+      grep "^STAGE$s" "$d/dem/screen.stage$s"
+    done
+  fi
+  bash "$idemrun" -q -n "$NP" "$d" > "$d/idem-run.txt" 2>&1 \
+    || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
+  [[ "$split" == 1 ]] || grep -a "^STAGE[12]" "$d/dem/log.liggghts"
+  summary="$(grep -a '^SUMMARY' "$d/dem/log.liggghts" || true)"
+  [[ -n "$summary" ]] || { echo "suffusion: no SUMMARY line in $d/dem/log.liggghts" >&2; exit 1; }
+  t="$d/results/timing.txt"
+  echo "$summary wall_time=$(( $(date +%s) - start )) s (stage 1 $(stage_time "$t" 1) s, stage 2 $(stage_time "$t" 2) s, stage 3 $(stage_time "$t" 3) s)"
+done
+/usr/bin/python3 "$here/analysis/suffusion_analysis.py" "$out" --shapes $SHAPES

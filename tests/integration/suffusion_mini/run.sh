@@ -1,0 +1,96 @@
+#!/bin/bash
+# The mini suffusion scene (cases/suffusion, SCALE=mini) end to end: stage 1 (skeleton), stage 2
+# (servo consolidation under 100 kPa), stage 3 (coupled with idemFoam through idem-run), for
+# spheres; SUFFUSION_TEST_SHAPES="sphere polyhedron" adds the polyhedra (measured on the 2-core
+# machine, shared: spheres 34-40 s, polyhedra 164-212 s, over the CI budget of this test, so not
+# by default). Needs idemFoam (CTest label foam: see the report; this folder's name does not
+# match CMakeLists' idemfoam_* rule). Independent expectations, per shape:
+#  1. conservation: the domain is closed (cylinder, basin floor below the bottom filter), so every
+#     line of the time series has inserted = present fines and no atom lost; the fines in the end
+#     dump are as many as the inserted ones; the coarse count never changes;
+#  2. porosity of the consolidated skeleton, recomputed here from the stage-2 dump (solid volume
+#     from the equivalent diameters) and the top filter height, between 0.30 and 0.46: frictional
+#     random packings lie between random close packing (0.36 for equal spheres, lower for a
+#     graded mix: ~0.33 here) and random loose packing (~0.44 for friction ~0.2), plus the
+#     wall effect of a cylinder only 7-14 grains wide (+0.01-0.03); polyhedra pack denser than
+#     spheres in the paper (0.343-0.381 against 0.394); below 0.30 would mean grains squeezed
+#     into each other, above 0.46 a packing that is not consolidated; for spheres the height is
+#     also checked against the highest grain top in the dump (within 0.5 mm, the Hertz overlap
+#     bound of the load);
+#  3. servo load: the mean force on the top plate over the last servo chunk within 1 % of
+#     100 kPa x pi (0.025 m)^2 = 196.35 N;
+#  4. filters: no fine inserted and none below the top filter while the filters are sealed
+#     (t < TSEAL); some below it at the end (the 2 mm opening passes every fine of <= 1.2 mm);
+#     none below the bottom filter before the filters open.
+source "$(dirname "$0")/../coupled_lib/common.sh"
+out="$SCRATCH/suffusion"
+shapes="${SUFFUSION_TEST_SHAPES:-sphere}"
+start=$(date +%s)
+if ! SHAPES="$shapes" SCALE=mini NP=1 IDEM_RUN="$IDEM_RUN" bash "$SRC/cases/suffusion/run.sh" "$out" > "$SCRATCH/run.txt" 2>&1; then
+    tail -40 "$SCRATCH/run.txt"; echo "FAIL: cases/suffusion/run.sh failed"; exit 1
+fi
+cat "$SCRATCH/run.txt"
+echo "mini suffusion scene took $(( $(date +%s) - start )) s"
+"$PY" - "$out" "$SRC/cases/suffusion/dem/in.suffusion" $shapes <<'PYEOF'
+import sys, os, csv, math
+import numpy as np
+out, script, shapes = sys.argv[1], sys.argv[2], sys.argv[3:]
+default = {}
+for line in open(script):
+    w = line.split()
+    if len(w) >= 4 and w[0] == "variable" and w[2] == "index":
+        default[w[1]] = w[3]
+TSEAL, NCOARSE = float(default["TSEAL"]), int(default["NCOARSE"])
+F_TARGET = 1e5 * math.pi * 0.025**2
+ok = True
+def check(good, text):
+    global ok
+    ok &= bool(good)
+    print("%-4s %s" % ("ok" if good else "FAIL", text))
+def read_vars(p):
+    return {w[1]: float(w[3]) for w in (l.split() for l in open(p)) if len(w) >= 4 and w[0] == "variable"}
+def read_dump(p):
+    lines = open(p).read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols, n = lines[i].split()[2:], int(lines[3])
+    a = np.array([[float(x) for x in l.split()] for l in lines[i + 1:i + 1 + n]]).reshape(n, len(cols))
+    return {c: a[:, k] for k, c in enumerate(cols)}
+for s in shapes:
+    res = os.path.join(out, s, "results")
+    v = read_vars(os.path.join(res, "stage2.vars"))
+    ztop = v["zPlate"]
+    # 1. conservation
+    rows = [r for r in csv.DictReader(l for l in open(os.path.join(res, "fines_timeseries.csv")) if not l.startswith("#"))]
+    bad = [r for r in rows if int(r["inserted"]) != int(r["present"]) or int(r["lost"]) != 0
+           or int(r["coarse"]) != NCOARSE
+           or int(r["above_top_filter"]) + int(r["inside_skeleton"]) + int(r["below_bottom_filter"]) != int(r["present"])]
+    check(not bad, "%s: %d time-series lines, inserted = present = sum of the zones, nothing lost, %d coarse grains throughout%s"
+          % (s, len(rows), NCOARSE, "" if not bad else " (first bad line: %s)" % bad[0]))
+    fines = read_dump(os.path.join(res, "fines_end.dump"))
+    ins = int(rows[-1]["inserted"])
+    check(len(fines["id"]) == ins and ins > 0, "%s: %d fines in the end dump, %d inserted" % (s, len(fines["id"]), ins))
+    # 2. porosity
+    sk = read_dump(os.path.join(res, "skeleton.dump"))
+    L = sk["f_shapes[2]"] if "f_shapes[2]" in sk else sk["diameter"]
+    vs = np.sum(math.pi / 6 * L**3)
+    n = 1 - vs / (math.pi * 0.025**2 * ztop)
+    check(len(L) == NCOARSE, "%s: %d coarse grains in the skeleton (asked %d)" % (s, len(L), NCOARSE))
+    check(0.30 <= n <= 0.46, "%s: porosity %.4f (skeleton height %.2f mm; plausible 0.30-0.46; the scene reports %.4f)" % (s, n, 1e3 * ztop, v["POROSITY"]))
+    if "diameter" in sk:
+        top = np.max(sk["z"] + 0.5 * sk["diameter"])
+        check(0 <= top - ztop < 5e-4, "%s: highest grain top %.3f mm vs top filter %.3f mm (overlap %.3f mm, < 0.5)" % (s, 1e3 * top, 1e3 * ztop, 1e3 * (top - ztop)))
+    # 3. servo load
+    servo = [r for r in csv.DictReader(open(os.path.join(res, "servo.csv"))) if r["stage"] == "2"]
+    f = float(servo[-1]["force"])
+    check(abs(f / F_TARGET - 1) <= 0.01, "%s: top plate force %.2f N vs 100 kPa x plate area %.2f N (rel %.2e, tol 0.01)" % (s, f, F_TARGET, f / F_TARGET - 1))
+    # 4. filters
+    sealed = [r for r in rows if float(r["t"]) < TSEAL - 1e-9]
+    leak = [r for r in sealed if int(r["inserted"]) or int(r["permeable"]) or int(r["below_bottom_filter"])]
+    check(sealed and not leak, "%s: %d lines with the filters sealed (t < %g s): no fines inserted, none below the top filter" % (s, len(sealed), TSEAL))
+    perm = int(rows[-1]["permeable"])
+    check(perm > 0, "%s: %d of %d fines below the top filter at the end" % (s, perm, ins))
+    zf = fines["z"]
+    check(int(np.sum(zf <= ztop)) == perm, "%s: end dump: %d fines at or below the top filter, time series %d" % (s, int(np.sum(zf <= ztop)), perm))
+sys.exit(0 if ok else 1)
+PYEOF
+echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters)"
