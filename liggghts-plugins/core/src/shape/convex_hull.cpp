@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <stdexcept>
@@ -37,8 +38,16 @@ std::vector<std::array<int, 3>> hullTriangles(const std::vector<Vec3>& points) {
   }
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(outFaces.size());
-  for (const auto& f : outFaces)
-    triangles.push_back({hullToInput[f[0]], hullToInput[f[1]], hullToInput[f[2]]});
+  for (const auto& f : outFaces) {
+    std::array<int, 3> t{hullToInput[f[0]], hullToInput[f[1]], hullToInput[f[2]]};
+    // the lowest index first, the orientation kept
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    triangles.push_back(t);
+  }
+  // CGAL's order of the faces depends on the state of the heap (the same points gave another
+  // order after other hulls had been built in the process): sort, so that a shape depends on
+  // its points only, bit for bit, on every MPI rank.
+  std::sort(triangles.begin(), triangles.end());
   return triangles;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "idem/shape/generators.h"
 
@@ -51,6 +52,22 @@ TEST(ShapeGenerators, PaperPolyhedronHasAllCornersAsVertices) {
     EXPECT_EQ(F, 2 * V - 4);                                  // triangulated sphere
     EXPECT_EQ(p.vertices(), randomSpheroidPolyhedron(25, ar, 7).vertices());
   }
+}
+
+TEST(ShapeGenerators, SameShapeWhateverWasBuiltBefore) {
+  // A template must depend on its seed only, bit for bit (every MPI rank builds its own copy,
+  // after a different history of other shapes): CGAL's face order once depended on the heap.
+  const ConvexPolyhedron first = randomSpheroidPolyhedron(25, 1.5, 11);
+  std::vector<std::unique_ptr<ConvexPolyhedron>> others;
+  for (int k = 0; k < 40; ++k) {
+    others.push_back(std::make_unique<ConvexPolyhedron>(randomSpheroidPolyhedron(8 + k, 0.5 + 0.05 * k, 100 + k)));
+    if (k % 3 == 0) others.erase(others.begin());  // free some of them again
+  }
+  const ConvexPolyhedron again = randomSpheroidPolyhedron(25, 1.5, 11);
+  EXPECT_EQ(first.vertices(), again.vertices());
+  ASSERT_EQ(first.faces().size(), again.faces().size());
+  for (std::size_t f = 0; f < first.faces().size(); ++f) EXPECT_EQ(first.faces()[f], again.faces()[f]);
+  EXPECT_EQ(first.volume(), again.volume());
 }
 
 TEST(ShapeGenerators, AspectRatioShowsInTheBodyExtents) {
