@@ -8,7 +8,8 @@
 # OUTDIR (default ./output beside this script) gets one folder per shape (cfd/, dem/, results/)
 # and analysis/. NAME VALUE pairs override variables of dem/in.suffusion (e.g. TEND 1.0).
 # Environment: SHAPES ("sphere polyhedron"), SCALE (mini | medium | paper; only mini is tested),
-# AR (1.0, aspect ratio of the polyhedra), NP (1: DEM MPI ranks), LIGGGHTS_IDEM, IDEMFOAM,
+# AR (1.0, aspect ratio of the polyhedra), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
+# cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
 # process of idem-run).
@@ -100,7 +101,7 @@ EOF
       grep "^STAGE$s" "$d/dem/screen.stage$s"
     done
   fi
-  bash "$idemrun" -q -n "$NP" "$d" > "$d/idem-run.txt" 2>&1 \
+  bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "$d" > "$d/idem-run.txt" 2>&1 \
     || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
   [[ "$split" == 1 ]] || grep -a "^STAGE[12]" "$d/dem/log.liggghts"
   summary="$(grep -a '^SUMMARY' "$d/dem/log.liggghts" || true)"

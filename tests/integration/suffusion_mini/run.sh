@@ -93,4 +93,39 @@ for s in shapes:
     check(int(np.sum(zf <= ztop)) == perm, "%s: end dump: %d fines at or below the top filter, time series %d" % (s, int(np.sum(zf <= ztop)), perm))
 sys.exit(0 if ok else 1)
 PYEOF
-echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters)"
+# 5. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
+#    stages do the same operations in the same order per pair (canonical pair order), so the
+#    skeleton must match to 1e-9; idemFoam's parallel solvers round differently, so the fines
+#    may differ by a few: each zone count within 3 % of the inserted fines (measured: 1 fine).
+if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
+  start=$(date +%s)
+  if ! SHAPES=sphere SCALE=mini NP=2 NP_CFD=2 IDEM_RUN="$IDEM_RUN" bash "$SRC/cases/suffusion/run.sh" "$out.np2" > "$SCRATCH/run2.txt" 2>&1; then
+      tail -40 "$SCRATCH/run2.txt"; echo "FAIL: cases/suffusion/run.sh on 2 + 2 ranks failed"; exit 1
+  fi
+  grep SUMMARY "$SCRATCH/run2.txt"
+  echo "2 + 2 ranks took $(( $(date +%s) - start )) s"
+  "$PY" - "$out/sphere/results" "$out.np2/sphere/results" <<'PYEOF'
+import sys, csv
+def last(res):
+    rows = [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
+    return rows
+def porosity(res):
+    return float(next(l.split()[3] for l in open(res + "/stage2.vars") if l.split()[1:2] == ["POROSITY"]))
+a, b = last(sys.argv[1]), last(sys.argv[2])
+ok = True
+def check(good, text):
+    global ok
+    ok &= bool(good)
+    print("%-4s %s" % ("ok" if good else "FAIL", text))
+bad = [r for r in b if int(r["inserted"]) != int(r["present"]) or int(r["lost"]) != 0]
+check(not bad, "2+2 ranks: %d time-series lines, inserted = present, nothing lost" % len(b))
+na, nb = porosity(sys.argv[1]), porosity(sys.argv[2])
+check(abs(na - nb) <= 1e-9, "2+2 ranks: skeleton porosity %.12f vs 1+1 ranks %.12f (tol 1e-9)" % (nb, na))
+ins = int(a[-1]["inserted"])
+for zone in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
+    za, zb = int(a[-1][zone]), int(b[-1][zone])
+    check(abs(za - zb) <= 0.03 * ins, "2+2 ranks: %s %d vs %d on 1+1 (tol %.0f = 3 %% of %d)" % (zone, zb, za, 0.03 * ins, ins))
+sys.exit(0 if ok else 1)
+PYEOF
+fi
+echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters, 1+1 vs 2+2 ranks)"
