@@ -8,30 +8,20 @@
 
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/shape/generators.h"
+#include "placement.h"
 
 namespace idem::narrowphase {
 namespace {
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-Quat randomRotation(std::mt19937_64& rng) {
-  return Quat(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1))
-      .normalized();
-}
+using testing::placed;
+using testing::randomRotation;
+using testing::uniform;
+
 Vec3 randomUnit(std::mt19937_64& rng) {
   for (;;) {
     const Vec3 v(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
     if (v.squaredNorm() > 1e-3 && v.squaredNorm() <= 1.0) return v.normalized();
   }
-}
-/// x_world = Q x_input + c (for unscaled shapes: scaled() keeps inputCentroid unscaled).
-Body placed(const shape::ConvexPolyhedron& s, const Vec3& c, const Quat& Q = Quat::Identity()) {
-  Body b;
-  b.shape = &s;
-  b.pose.position = c + Q * s.inputCentroid();
-  b.pose.orientation = Q * Quat(Mat3(s.rotation().transpose()));
-  return b;
 }
 bool finite(const ContactResult& r) {
   return r.normal.allFinite() && std::isfinite(r.overlap) && r.contactPoint.allFinite() &&

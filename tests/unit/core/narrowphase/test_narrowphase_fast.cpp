@@ -6,27 +6,16 @@
 
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/shape/generators.h"
+#include "placement.h"
 
 namespace idem::narrowphase {
 namespace {
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-Quat randomRotation(std::mt19937_64& rng) {
-  return Quat(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1))
-      .normalized();
-}
+using testing::placed;
+using testing::randomRotation;
+using testing::uniform;
 
-/// Places the shape so that its INPUT frame (the frame box() was built in) maps to the world
-/// by x_world = Q x_input + c, independent of the body-frame axis order.
-Body placed(const shape::ConvexPolyhedron& s, const Vec3& c, const Quat& Q = Quat::Identity()) {
-  Body b;
-  b.shape = &s;
-  b.pose.position = c + Q * s.inputCentroid();
-  b.pose.orientation = Q * Quat(Mat3(s.rotation().transpose()));
-  return b;
-}
+
 
 ContactResult fast(const Body& i, const Body& j) {
   SeparationCache cache;

@@ -6,24 +6,15 @@
 
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/generators.h"
+#include "placement.h"
 
 namespace idem::narrowphase {
 namespace {
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
-Quat randomRotation(std::mt19937_64& rng) {
-  return Quat(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1))
-      .normalized();
-}
-Body placed(const shape::ConvexPolyhedron& s, const Vec3& c, const Quat& Q = Quat::Identity()) {
-  Body b;
-  b.shape = &s;
-  b.pose.position = c + Q * s.inputCentroid();
-  b.pose.orientation = Q * Quat(Mat3(s.rotation().transpose()));
-  return b;
-}
+using testing::placed;
+using testing::randomRotation;
+using testing::uniform;
+
 
 TEST(NarrowPhaseWalls, PlaneDepthIsTheLowestCornerOfARotatedBox) {
   // box with half extents h rotated by R: lowest point along n is c.n - sum_k h_k |n . R e_k|
