@@ -113,13 +113,14 @@ double* FixContactHistoryIdem::find(int i, tagint partner, bool create) {
   return index < 0 ? nullptr : values(index);
 }
 
-void FixContactHistoryIdem::endSweep() {
+template <class Keep>
+void FixContactHistoryIdem::compact(Keep keep) {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
     int kept = 0;
     for (int k = 0; k < npartner_[i]; ++k) {
       const size_t from = static_cast<size_t>(i) * capacity_ + k;
-      if (stamp_[from] != sweep_) continue;
+      if (!keep(from)) continue;
       const size_t to = static_cast<size_t>(i) * capacity_ + kept;
       if (to != from) {
         partner_[to] = partner_[from];
@@ -133,25 +134,15 @@ void FixContactHistoryIdem::endSweep() {
   }
 }
 
+void FixContactHistoryIdem::endSweep() {
+  compact([this](size_t r) { return stamp_[r] == sweep_; });
+}
+
 void FixContactHistoryIdem::dropStale() {
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i) {
-    int kept = 0;
-    for (int k = 0; k < npartner_[i]; ++k) {
-      const size_t from = static_cast<size_t>(i) * capacity_ + k;
-      const double* v = &values_[from * historySize_];
-      if (stamp_[from] != sweep_ || std::all_of(v, v + historySize_, [](double x) { return x == 0.0; }))
-        continue;
-      const size_t to = static_cast<size_t>(i) * capacity_ + kept;
-      if (to != from) {
-        partner_[to] = partner_[from];
-        stamp_[to] = stamp_[from];
-        std::copy_n(v, historySize_, &values_[to * historySize_]);
-      }
-      ++kept;
-    }
-    npartner_[i] = kept;
-  }
+  compact([this](size_t r) {
+    const double* v = &values_[r * historySize_];
+    return stamp_[r] == sweep_ && std::any_of(v, v + historySize_, [](double x) { return x != 0.0; });
+  });
   ++generation_;
 }
 

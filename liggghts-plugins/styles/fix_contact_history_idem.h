@@ -70,6 +70,9 @@ class FixContactHistoryIdem : public Fix {
 
  private:
   void growPartnerCapacity(int newCapacity);
+  /// Erases the records for which keep(record index) is false, atom by atom, in place.
+  template <class Keep>
+  void compact(Keep keep);
 
   int historySize_ = 0;
   int capacity_ = 0;  // records per atom
