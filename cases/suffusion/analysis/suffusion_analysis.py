@@ -14,7 +14,10 @@ OUTDIR/analysis/:
                                   filter down to the primary depth), weak clogging and loss zone
                                   (from there to the bottom filter), out of the bottom filter;
                                   with the mean height of the fines left in the skeleton (Fig. 15)
-                                  and the skeleton's porosity and height.
+                                  and the skeleton's porosity and height;
+  fig16_grading.csv/.png          grading curve of the fines in each zone (mass fraction finer
+                                  than each size, equivalent-volume diameters) against the inlet
+                                  grading, i.e. all fines inserted (Fig. 16).
 Zone boundary: the primary clogging zone is the upper --primary-fraction of the skeleton
 (default 0.5), or the upper --primary-depth metres. The paper draws the zones (Fig. 11) without
 giving their heights; the boundary is a parameter for that reason.
@@ -69,6 +72,20 @@ def equivalent_diameter(d):
     return 2.0 * d["radius"]
 
 
+def grading(diameters, masks):
+    """Mass fraction finer than each distinct size [%], for all fines (the inlet grading) and for
+    each zone's fines: {name: (sizes, percent finer, count)}. Mass ~ d^3 (one density)."""
+    sizes = np.unique(diameters)
+    out = {}
+    for name, m in [("inlet (all inserted)", np.ones_like(diameters, dtype=bool))] + list(zip(ZONES, masks)):
+        d = diameters[m]
+        mass = d ** 3
+        total = mass.sum()
+        finer = np.array([100.0 * mass[d <= x].sum() / total if total > 0 else float("nan") for x in sizes])
+        out[name] = (sizes, finer, int(m.sum()))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
@@ -86,7 +103,7 @@ def main():
     adir = os.path.join(a.outdir, "analysis")
     os.makedirs(adir, exist_ok=True)
 
-    series, zones = {}, {}
+    series, zones, gradings = {}, {}, {}
     for s in shapes:
         res = os.path.join(a.outdir, s, "results")
         v = read_vars(os.path.join(res, "stage2.vars"))
@@ -102,6 +119,8 @@ def main():
                   int(np.sum((z <= zp) & (z >= 0.0))), int(np.sum(z < 0.0))]
         inserted = int(ts["inserted"][-1])
         inside = (z <= ztop) & (z >= 0.0)
+        masks = [z > ztop, (z <= ztop) & (z > zp), (z <= zp) & (z >= 0.0), z < 0.0]
+        gradings[s] = grading(deq, masks)
         zones[s] = dict(counts=counts, inserted=inserted, ztop=ztop, zp=zp, porosity=porosity,
                         lost=int(ts["lost"][-1]), mean_z=float(np.mean(z[inside])) if inside.any() else float("nan"),
                         mean_d=float(np.mean(deq)) if len(deq) else float("nan"))
@@ -155,6 +174,32 @@ def main():
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(adir, "zones.png"), dpi=120)
+    plt.close(fig)
+
+    # Fig. 16: grading of the fines per zone against the inlet grading
+    with open(os.path.join(adir, "fig16_grading.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["shape", "zone", "diameter_m", "mass_percent_finer", "fines_in_zone"])
+        for s in shapes:
+            for name, (sizes, finer, n) in gradings[s].items():
+                for dd, pf in zip(sizes, finer):
+                    w.writerow([s, name, "%.6g" % dd, "%.3f" % pf, n])
+    fig, axes = plt.subplots(1, len(shapes), figsize=(5.5 * len(shapes), 4), squeeze=False)
+    for ax, s in zip(axes[0], shapes):
+        for name, (sizes, finer, n) in gradings[s].items():
+            if n == 0:
+                continue
+            style = dict(color="k", lw=2.0) if name == "inlet (all inserted)" else \
+                dict(color="C%d" % ZONES.index(name))  # one colour per zone in every panel
+            ax.step(1e3 * sizes, finer, where="post", label="%s (%d)" % (name, n), **style)
+        ax.set_xlabel("equivalent diameter [mm]")
+        ax.set_ylabel("mass finer [%]")
+        ax.set_ylim(0, 105)
+        ax.set_title("%s: grading per zone (cf. paper Fig. 16)" % s, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(adir, "fig16_grading.png"), dpi=120)
     plt.close(fig)
 
     print("analysis (%s): zones at the end; primary clogging zone %s" %

@@ -91,9 +91,29 @@ for s in shapes:
     check(perm > 0, "%s: %d of %d fines below the top filter at the end" % (s, perm, ins))
     zf = fines["z"]
     check(int(np.sum(zf <= ztop)) == perm, "%s: end dump: %d fines at or below the top filter, time series %d" % (s, int(np.sum(zf <= ztop)), perm))
+# 5. analysis, Fig. 16: mass per size is conserved over the zones, so the zones' gradings (from
+#    the CSV) weighted by the zones' masses (from the end dump, the analysis' default boundaries)
+#    give the inlet grading back, to the CSV's rounding
+rows = list(csv.DictReader(open(os.path.join(out, "analysis", "fig16_grading.csv"))))
+for s in shapes:
+    fines = read_dump(os.path.join(out, s, "results", "fines_end.dump"))
+    d = fines["f_shapes[2]"] if "f_shapes[2]" in fines else fines["diameter"]
+    z = fines["z"]
+    ztop = read_vars(os.path.join(out, s, "results", "stage2.vars"))["zPlate"]
+    zp = 0.5 * ztop
+    masks = {"above top filter": z > ztop, "primary clogging zone": (z <= ztop) & (z > zp),
+             "weak clogging and loss zone": (z <= zp) & (z >= 0.0), "out of bottom": z < 0.0}
+    mine = [r for r in rows if r["shape"] == s]
+    worst = 0.0
+    for x in sorted({r["diameter_m"] for r in mine}):
+        at = {r["zone"]: float(r["mass_percent_finer"]) for r in mine if r["diameter_m"] == x}
+        total = sum(float(np.sum(d[m] ** 3)) for m in masks.values())
+        recon = sum(at[zone] * float(np.sum(d[m] ** 3)) for zone, m in masks.items() if m.any())
+        worst = max(worst, abs(recon / total - at["inlet (all inserted)"]))
+    check(worst < 0.01, "%s: zone gradings weighted by zone mass give the inlet grading back (worst %.4f %%-points, tol 0.01)" % (s, worst))
 sys.exit(0 if ok else 1)
 PYEOF
-# 5. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
+# 6. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
 #    stages do the same operations in the same order per pair (canonical pair order), so the
 #    skeleton must match to 1e-9; idemFoam's parallel solvers round differently, so the fines
 #    may differ by a few: each zone count within 3 % of the inserted fines (measured: 1 fine).
