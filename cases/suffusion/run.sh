@@ -104,6 +104,10 @@ EOF
   bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "$d" > "$d/idem-run.txt" 2>&1 \
     || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
   [[ "$split" == 1 ]] || grep -a "^STAGE[12]" "$d/dem/log.liggghts"
+  # cell centres and volumes for the analysis of the fluid solution (Figs. 21-23)
+  (cd "$d/cfd" && postProcess -func writeCellCentres -time 0 > log.cellFields 2>&1 &&
+     postProcess -func writeCellVolumes -time 0 >> log.cellFields 2>&1) \
+    || echo "suffusion: could not write the cell centres/volumes of $d/cfd (see log.cellFields); the analysis skips the permeability" >&2
   summary="$(grep -a '^SUMMARY' "$d/dem/log.liggghts" || true)"
   [[ -n "$summary" ]] || { echo "suffusion: no SUMMARY line in $d/dem/log.liggghts" >&2; exit 1; }
   t="$d/results/timing.txt"

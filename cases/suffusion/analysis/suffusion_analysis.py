@@ -17,7 +17,12 @@ OUTDIR/analysis/:
                                   and the skeleton's porosity and height;
   fig16_grading.csv/.png          grading curve of the fines in each zone (mass fraction finer
                                   than each size, equivalent-volume diameters) against the inlet
-                                  grading, i.e. all fines inserted (Fig. 16).
+                                  grading, i.e. all fines inserted (Fig. 16);
+  fig21_permeability.csv/.png     porosity and Darcy permeability k = mu U L / dp (eq. 21) of the
+                                  primary clogging zone at each written CFD time, from the fluid
+                                  solution: volume-weighted layer means of p and n, p interpolated
+                                  to the zone's top and bottom (Figs. 21-23). Needs the cell
+                                  centres and volumes in cfd/0 (run.sh writes them).
 Zone boundary: the primary clogging zone is the upper --primary-fraction of the skeleton
 (default 0.5), or the upper --primary-depth metres. The paper draws the zones (Fig. 11) without
 giving their heights; the boundary is a parameter for that reason.
@@ -72,6 +77,43 @@ def equivalent_diameter(d):
     return 2.0 * d["radius"]
 
 
+def foam_internal(path):
+    """internalField of an ASCII OpenFOAM field (nonuniform List<scalar|vector>) as an array:
+    scalars -> (n,), vectors -> (n, 3)."""
+    import re
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s+(\d+)\s*\(", text)
+    if not m:
+        raise ValueError("%s: no 'internalField nonuniform List<...>' (write the case in ascii)" % path)
+    kind, n = m.group(1), int(m.group(2))
+    body = text[m.end():]
+    if kind == "vector":
+        vals = re.findall(r"\(([^()]*)\)", body)[:n]
+        return np.array([[float(x) for x in v.split()] for v in vals])
+    return np.array([float(x) for x in body.split(")")[0].split()][:n])
+
+
+def clogging_zone_permeability(cfd, z_low, z_high, seepage, mu, rho):
+    """[(t, porosity, k)] of the slab z_low..z_high at every written time of the CFD case."""
+    C, V = foam_internal(os.path.join(cfd, "0", "C")), foam_internal(os.path.join(cfd, "0", "V"))
+    layers = np.round(C[:, 2], 6)
+    zs = np.unique(layers)
+    out = []
+    times = sorted((d for d in os.listdir(cfd) if d.replace(".", "", 1).isdigit() and float(d) > 0), key=float)
+    for t in times:
+        pf, nf = os.path.join(cfd, t, "p"), os.path.join(cfd, t, "voidfraction")
+        if not (os.path.exists(pf) and os.path.exists(nf)):
+            continue
+        p, n = foam_internal(pf), foam_internal(nf)
+        p_layer = np.array([np.sum(p[layers == z] * V[layers == z]) / np.sum(V[layers == z]) for z in zs])
+        dp = rho * (np.interp(z_high, zs, p_layer) - np.interp(z_low, zs, p_layer))  # p is kinematic
+        inside = (C[:, 2] >= z_low) & (C[:, 2] <= z_high)
+        porosity = float(np.sum(n[inside] * V[inside]) / np.sum(V[inside])) if inside.any() else float("nan")
+        k = mu * seepage * (z_high - z_low) / dp if dp > 0 else float("nan")
+        out.append((float(t), porosity, k))
+    return out
+
+
 def grading(diameters, masks):
     """Mass fraction finer than each distinct size [%], for all fines (the inlet grading) and for
     each zone's fines: {name: (sizes, percent finer, count)}. Mass ~ d^3 (one density)."""
@@ -95,6 +137,9 @@ def main():
                    help="primary clogging zone = this upper fraction of the skeleton (default 0.5)")
     g.add_argument("--primary-depth", type=float, default=None,
                    help="primary clogging zone = this depth below the top filter [m]")
+    ap.add_argument("--seepage", type=float, default=0.02, help="superficial velocity [m/s] (0.02)")
+    ap.add_argument("--mu", type=float, default=1e-3, help="fluid viscosity [Pa s] (1e-3)")
+    ap.add_argument("--rho", type=float, default=1000.0, help="fluid density [kg/m3] (1000)")
     a = ap.parse_args()
 
     shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
@@ -202,6 +247,40 @@ def main():
     fig.savefig(os.path.join(adir, "fig16_grading.png"), dpi=120)
     plt.close(fig)
 
+    # Figs. 21-23: porosity and permeability of the primary clogging zone against time
+    perm = {}
+    for s in shapes:
+        cfd = os.path.join(a.outdir, s, "cfd")
+        if not (os.path.exists(os.path.join(cfd, "0", "C")) and os.path.exists(os.path.join(cfd, "0", "V"))):
+            print("suffusion_analysis: %s: no cell centres/volumes in %s/0 (postProcess -func "
+                  "writeCellCentres/writeCellVolumes -time 0): no permeability" % (s, cfd))
+            continue
+        zs = zones[s]
+        perm[s] = clogging_zone_permeability(cfd, zs["zp"], zs["ztop"], a.seepage, a.mu, a.rho)
+    if perm:
+        with open(os.path.join(adir, "fig21_permeability.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["shape", "t", "zone_porosity", "darcy_permeability_m2", "z_low_m", "z_high_m"])
+            for s, rows in perm.items():
+                for t, n, k in rows:
+                    w.writerow([s, "%.6g" % t, "%.5f" % n, "%.5g" % k, "%.6g" % zones[s]["zp"], "%.6g" % zones[s]["ztop"]])
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+        for s, rows in perm.items():
+            t = [r[0] for r in rows]
+            ax1.plot(t, [r[1] for r in rows], "o-", label=s)
+            ax2.plot(t, [r[2] for r in rows], "o-", label=s)
+        ax1.set_xlabel("time since the start of the coupled stage [s]")
+        ax1.set_ylabel("porosity of the primary clogging zone")
+        ax2.set_xlabel("time since the start of the coupled stage [s]")
+        ax2.set_ylabel("Darcy permeability k [m$^2$] (eq. 21)")
+        for ax in (ax1, ax2):
+            ax.grid(alpha=0.3)
+            ax.legend()
+        fig.suptitle("Clogging zone from the fluid solution (cf. paper Figs. 21-23)", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(os.path.join(adir, "fig21_permeability.png"), dpi=120)
+        plt.close(fig)
+
     print("analysis (%s): zones at the end; primary clogging zone %s" %
           (adir, ("upper %.3g m" % a.primary_depth) if a.primary_depth is not None
            else ("upper %.0f %% of the skeleton" % (100 * a.primary_fraction))))
@@ -211,6 +290,9 @@ def main():
         zs = zones[s]
         print("%-11s %9d %9d %9d %9d %9d %8d %10.4f %9.4f" % ((s, zs["inserted"]) + tuple(zs["counts"]) +
                                                              (zs["lost"], zs["mean_z"], zs["porosity"])))
+        if s in perm and perm[s]:
+            t, n, k = perm[s][-1]
+            print("%-11s primary clogging zone at t = %g s: porosity %.4f, Darcy permeability %.3g m2" % (s, t, n, k))
         final_perm = series[s]["permeable"][-1]
         print("%-11s permeable fines at the end: %d of %d (%.1f %%)" % (s, final_perm, zs["inserted"],
                                                                        100.0 * final_perm / max(zs["inserted"], 1)))
