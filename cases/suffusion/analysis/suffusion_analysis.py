@@ -35,6 +35,10 @@ import sys
 import numpy as np
 import matplotlib
 
+# the project's reader of OpenFOAM ASCII fields (also used by validation/coupling)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../tests/integration/idemfoam_lib"))
+import foamfields  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -77,25 +81,10 @@ def equivalent_diameter(d):
     return 2.0 * d["radius"]
 
 
-def foam_internal(path):
-    """internalField of an ASCII OpenFOAM field (nonuniform List<scalar|vector>) as an array:
-    scalars -> (n,), vectors -> (n, 3)."""
-    import re
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s+(\d+)\s*\(", text)
-    if not m:
-        raise ValueError("%s: no 'internalField nonuniform List<...>' (write the case in ascii)" % path)
-    kind, n = m.group(1), int(m.group(2))
-    body = text[m.end():]
-    if kind == "vector":
-        vals = re.findall(r"\(([^()]*)\)", body)[:n]
-        return np.array([[float(x) for x in v.split()] for v in vals])
-    return np.array([float(x) for x in body.split(")")[0].split()][:n])
-
-
 def clogging_zone_permeability(cfd, z_low, z_high, seepage, mu, rho):
     """[(t, porosity, k)] of the slab z_low..z_high at every written time of the CFD case."""
-    C, V = foam_internal(os.path.join(cfd, "0", "C")), foam_internal(os.path.join(cfd, "0", "V"))
+    C = foamfields.internal(os.path.join(cfd, "0", "C"))
+    V = foamfields.internal(os.path.join(cfd, "0", "V"))
     layers = np.round(C[:, 2], 6)
     zs = np.unique(layers)
     out = []
@@ -104,7 +93,7 @@ def clogging_zone_permeability(cfd, z_low, z_high, seepage, mu, rho):
         pf, nf = os.path.join(cfd, t, "p"), os.path.join(cfd, t, "voidfraction")
         if not (os.path.exists(pf) and os.path.exists(nf)):
             continue
-        p, n = foam_internal(pf), foam_internal(nf)
+        p, n = foamfields.internal(pf), foamfields.internal(nf)
         p_layer = np.array([np.sum(p[layers == z] * V[layers == z]) / np.sum(V[layers == z]) for z in zs])
         dp = rho * (np.interp(z_high, zs, p_layer) - np.interp(z_low, zs, p_layer))  # p is kinematic
         inside = (C[:, 2] >= z_low) & (C[:, 2] <= z_high)
