@@ -182,10 +182,13 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
     for (int ii = 0; ii < inum; ++ii) entries += list->numneigh[ilist[ii]];
     entryRecords_.resize(entries);
   }
-  if (history_->generation() != cachedGeneration_) {
+  // Records moved (storage grown, compacted, atoms copied): the cached indices are stale.
+  auto forgetStaleIndices = [&]() {
+    if (history_->generation() == cachedGeneration_) return;
     std::fill(entryRecords_.begin(), entryRecords_.end(), EntryRecords{kUnknown, kUnknown});
     cachedGeneration_ = history_->generation();
-  }
+  };
+  forgetStaleIndices();
   history_->beginSweep();
 
   long entry = 0;
@@ -231,10 +234,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
           // Room first: creating a record may grow the storage and move every record.
           if (localA) history_->reserveOne(a);
           if (localB) history_->reserveOne(b);
-          if (history_->generation() != cachedGeneration_) {
-            std::fill(entryRecords_.begin(), entryRecords_.end(), EntryRecords{kUnknown, kUnknown});
-            cachedGeneration_ = history_->generation();
-          }
+          forgetStaleIndices();
           records.a = localA ? history_->recordIndex(a, tag[b], true) : -1;
           records.b = localB ? history_->recordIndex(b, tag[a], true) : -1;
         } else {
