@@ -42,12 +42,8 @@ inline std::optional<Contact> sphereSphereContact(const BodyState& i, double rad
   c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
-  // Eqs. 9-10 with L = 2r, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j), sharing
-  // one division (the divider was the bottleneck of the sphere force loop).
-  const double massSum = i.mass + j.mass;
-  const double inverse = 1.0 / (radiusSum * massSum);
-  k.equivalentRadius = radiusI * radiusJ * massSum * inverse;
-  k.effectiveMass = i.mass * j.mass * radiusSum * inverse;
+  k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
+  k.effectiveMass = effectiveMass(i.mass, j.mass);
   return c;
 }
 
