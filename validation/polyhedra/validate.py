@@ -290,9 +290,10 @@ def mc_porosity(tag, kind, rcyl, L, z_lo, z_hi, npts=200000, seed=15485863):
 # ------------------------------------------------------------------------------------------
 # Packing helper (tests 4 and 5)
 # ------------------------------------------------------------------------------------------
-def pack(tag, kind, nc, ar, npart, rcyl, L, tsettle):
+def pack(tag, kind, nc, ar, npart, rcyl, L, tsettle, **extra):
+    """Pour and settle (in.pack); extra: in.pack's optional variables (DT, EMOD, SKIN, DET, SEED)."""
     text, wall = lmp("in.pack", tag, KIND=kind, NC=nc, AR=ar, NP=npart, RCYL=rcyl, L=L,
-                     TSETTLE=tsettle, DIR=IN, OUT=tag)
+                     TSETTLE=tsettle, DIR=IN, OUT=tag, **extra)
     if text is None:
         return None
     f = os.path.join(WORK, tag + ".final")
@@ -325,10 +326,14 @@ def pack(tag, kind, nc, ar, npart, rcyl, L, tsettle):
 # ------------------------------------------------------------------------------------------
 # Test 4: N-corner quasi-spheres against spheres (restitution, porosity, cost)
 # ------------------------------------------------------------------------------------------
-def restitution(tag, kind, nc):
-    L, v0, npart = 0.005, 0.5, 12
-    text, wall = lmp("in.restitution", tag, KIND=kind, NC=nc, AR=1.0, NP=npart, L=L, V0=v0,
-                     DIR=IN, OUT=tag)
+def impact(tag, kind, nc, ar=1.0, npart=12, **extra):
+    """NP grains thrown at the plane (in.restitution); per grain the normal restitution
+    v_z,out / v_z,in, the tangential ratio v_x,out / v_x,in and the rebound angle
+    atan(v_x,out / v_z,out) [degrees] (oblique throws, VX > 0). Returns a dict or None."""
+    L, v0 = 0.005, 0.5
+    var = dict(KIND=kind, NC=nc, AR=ar, NP=npart, L=L, V0=v0, DIR=IN, OUT=tag)
+    var.update(extra)
+    text, wall = lmp("in.restitution", tag, **var)
     if text is None:
         return None
     lines = open(os.path.join(WORK, tag + ".traj")).read().split("\n")
@@ -336,23 +341,26 @@ def restitution(tag, kind, nc):
     k = 0
     while k < len(lines):
         if lines[k].startswith("ITEM: ATOMS"):
-            frames.append(np.array(" ".join(lines[k + 1:k + 1 + npart]).split(), float).reshape(npart, 3))
+            frames.append(np.array(" ".join(lines[k + 1:k + 1 + npart]).split(), float).reshape(npart, 4))
             k += npart
         k += 1
-    fr = np.array(frames)                     # (frame, atom, [id z vz])
-    vz = fr[:, :, 2]
-    dt_s = 10 * 2.0e-6                        # dump interval
-    es = []
-    for j in range(npart):
-        # no gravity: v_in is the initial velocity, v_out the velocity once the grain has
-        # left the plane (the last frame, 10 ms after the first touch; a rotating polyhedron
-        # may touch with a second corner, which is part of the impact)
-        v_in = -vz[0, j]
-        v_out = vz[-1, j]
-        es.append(v_out / v_in)
-    es = np.array(es)
-    loop = float(re.search(r"Loop time of (\S+) on", text).group(1))
-    return es, loop
+    fr = np.array(frames)                     # (frame, atom, [id z vz vx])
+    # no gravity: v_in is the initial velocity, v_out the velocity once the grain has left the
+    # plane (the last frame, 10 ms after the first touch; a rotating polyhedron may touch with a
+    # second corner, which is part of the impact)
+    vz_in, vz_out = -fr[0, :, 2], fr[-1, :, 2]
+    vx_in, vx_out = fr[0, :, 3], fr[-1, :, 3]
+    res = dict(e=vz_out / vz_in, wall=wall,
+               loop=float(re.search(r"Loop time of (\S+) on", text).group(1)))
+    if np.all(vx_in != 0):
+        res["tangential_ratio"] = vx_out / vx_in
+        res["rebound_angle_deg"] = np.degrees(np.arctan2(vx_out, vz_out))
+    return res
+
+
+def restitution(tag, kind, nc):
+    r = impact(tag, kind, nc)
+    return (r["e"], r["loop"]) if r else None
 
 
 NP4 = int(os.environ.get("QUASI_NP", "300"))
