@@ -40,6 +40,13 @@ foreach(dir ${IDEM_INTEGRATION_DIRS})
                        TIMEOUT 600 ENVIRONMENT "${_env}")
 endforeach()
 
+# The suffusion analysis modules on synthetic data with known answers (python only, ~1 s):
+# anisotropy (eqs. 22-24), strong/weak split, section areas against volumes, pore measures.
+add_test(NAME integration.suffusion_analysis
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/suffusion_mini/analysis_test.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(integration.suffusion_analysis PROPERTIES LABELS integration TIMEOUT 120)
+
 # The quick contact validation (Chung & Ooi tests 1-3 and one oblique impact, within tolerance).
 if(TARGET liggghts-idem AND EXISTS ${PROJECT_SOURCE_DIR}/validation/contact/run.sh)
   add_test(NAME integration.contact_validation_quick

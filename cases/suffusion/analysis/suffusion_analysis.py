@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Analysis of cases/suffusion runs, all shapes side by side (seed paper Figs. 11-15).
+"""Analysis of cases/suffusion runs, all shapes side by side (seed paper Figs. 11-26, Tables 4-5).
 
     /usr/bin/python3 suffusion_analysis.py OUTDIR [--shapes sphere polyhedron]
                      [--primary-fraction 0.5 | --primary-depth METRES]
@@ -23,6 +23,14 @@ OUTDIR/analysis/:
                                   solution: volume-weighted layer means of p and n, p interpolated
                                   to the zone's top and bottom (Figs. 21-23). Needs the cell
                                   centres and volumes in cfd/0 (run.sh writes them).
+  force_network.csv, anisotropy.csv/.png, rose_vertical_xz.png, rose_horizontal_xy.png,
+  force_network_<shape>_stage2.vtk / _end.vtk
+                                  strong and weak contacts (Tables 4-5), contact anisotropy
+                                  (eqs. 22-24, Figs. 25-26) and ParaView tubes (force_network.py);
+  pore_sections.csv, pore_sections_summary.csv, pore_sections.png, section_volume_check.csv
+                                  connected pores in horizontal sections of the consolidated
+                                  skeleton (Figs. 17-20; pore_sections.py; --sections, --heights,
+                                  --pixel, --min-pixels).
 Zone boundary: the primary clogging zone is the upper --primary-fraction of the skeleton
 (default 0.5), or the upper --primary-depth metres. The paper draws the zones (Fig. 11) without
 giving their heights; the boundary is a parameter for that reason.
@@ -39,38 +47,15 @@ import matplotlib
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../tests/integration/idemfoam_lib"))
 import foamfields  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from suffusion_io import read_dump, read_timeseries, read_vars  # noqa: E402
+import force_network  # noqa: E402
+import pore_sections  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ZONES = ["above top filter", "primary clogging zone", "weak clogging and loss zone", "out of bottom"]
-
-
-def read_vars(path):
-    """LIGGGHTS 'variable NAME equal VALUE' lines -> dict of floats."""
-    out = {}
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if len(w) >= 4 and w[0] == "variable" and w[2] == "equal":
-                out[w[1]] = float(w[3])
-    return out
-
-
-def read_timeseries(path):
-    rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
-    head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
-    return {k: data[:, i] for i, k in enumerate(head)}
-
-
-def read_dump(path):
-    """A LIGGGHTS custom dump (one frame) -> dict column -> array."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[i].split()[2:]
-    n = int(lines[3])
-    data = np.array([[float(x) for x in l.split()] for l in lines[i + 1:i + 1 + n]]).reshape(n, len(cols))
-    return {c: data[:, k] for k, c in enumerate(cols)}
 
 
 def equivalent_diameter(d):
@@ -129,6 +114,10 @@ def main():
     ap.add_argument("--seepage", type=float, default=0.02, help="superficial velocity [m/s] (0.02)")
     ap.add_argument("--mu", type=float, default=1e-3, help="fluid viscosity [Pa s] (1e-3)")
     ap.add_argument("--rho", type=float, default=1000.0, help="fluid density [kg/m3] (1000)")
+    ap.add_argument("--sections", type=int, default=8, help="pore sections: evenly spaced over the skeleton (8)")
+    ap.add_argument("--heights", type=float, nargs="+", default=None, help="pore sections at these heights [m]")
+    ap.add_argument("--pixel", type=float, default=6e-4, help="pore sections: pixel [m], the smallest fine (6e-4)")
+    ap.add_argument("--min-pixels", type=int, default=2, help="pore sections: smallest pore kept [pixels] (2)")
     a = ap.parse_args()
 
     shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
@@ -270,6 +259,11 @@ def main():
         fig.savefig(os.path.join(adir, "fig21_permeability.png"), dpi=120)
         plt.close(fig)
 
+    # Tables 4-5, Figs. 25-26: force network and contact anisotropy (in the primary clogging zone)
+    fn_summary = force_network.analyse(a.outdir, shapes, {s: (zones[s]["zp"], zones[s]["ztop"]) for s in shapes}, adir)
+    # Figs. 17-20: connected pores in horizontal sections of the consolidated skeleton
+    ps_summary = pore_sections.analyse(a.outdir, shapes, adir, a.sections, a.heights, a.pixel, a.min_pixels)
+
     print("analysis (%s): zones at the end; primary clogging zone %s" %
           (adir, ("upper %.3g m" % a.primary_depth) if a.primary_depth is not None
            else ("upper %.0f %% of the skeleton" % (100 * a.primary_fraction))))
@@ -285,6 +279,8 @@ def main():
         final_perm = series[s]["permeable"][-1]
         print("%-11s permeable fines at the end: %d of %d (%.1f %%)" % (s, final_perm, zs["inserted"],
                                                                        100.0 * final_perm / max(zs["inserted"], 1)))
+    force_network.print_summary(fn_summary, adir)
+    pore_sections.print_summary(ps_summary, adir)
 
 
 if __name__ == "__main__":

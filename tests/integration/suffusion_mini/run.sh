@@ -22,6 +22,20 @@
 #  4. filters: no fine inserted and none below the top filter while the filters are sealed
 #     (t < TSEAL); some below it at the end (the 2 mm opening passes every fine of <= 1.2 mm);
 #     none below the bottom filter before the filters open.
+#  5. force network (analysis/force_network.py): every contact once (ids ordered, no pair twice)
+#     and between grains of the dump, at the end of stage 2 and in every stage-3 snapshot (at
+#     least 3, the last at TEND, with the skeleton frozen only contacts of fines); spheres: every
+#     grain away from the walls is in force balance with its listed contacts (no gravity, at
+#     rest: sum over those grains of |sum F| within 1 % of sum |F|; a missing, doubled or
+#     mis-signed contact breaks it; the polyhedral skeleton still moves at ~15 mm/s at the end
+#     of stage 2, so it is only reported); the strong contacts (above the mean normal force) are
+#     25-50 % of the skeleton's contacts and carry 55-90 % of its normal load (Radjai et al.
+#     1998: ~40 % carry ~70 %);
+#  6. pore sections (analysis/pore_sections.py): the section areas integrated over height give
+#     each checked grain's volume to 1e-6 (9-digit VTK vertices for polyhedra), the rasterised
+#     solid volume of the column the grains' volume within 2 %, and the mean section porosity is
+#     within 0.05 of the skeleton's (the sections miss the loose layers at the filters);
+#  (the analysis modules themselves: integration.suffusion_analysis, analysis_test.py here).
 source "$(dirname "$0")/../coupled_lib/common.sh"
 out="$SCRATCH/suffusion"
 shapes="${SUFFUSION_TEST_SHAPES:-sphere}"
@@ -35,6 +49,8 @@ echo "mini suffusion scene took $(( $(date +%s) - start )) s"
 import sys, os, csv, math
 import numpy as np
 out, script, shapes = sys.argv[1], sys.argv[2], sys.argv[3:]
+sys.path.insert(0, os.path.join(os.path.dirname(script), "../analysis"))
+from suffusion_io import read_dump, stage3_snapshots
 default = {}
 for line in open(script):
     w = line.split()
@@ -49,12 +65,6 @@ def check(good, text):
     print("%-4s %s" % ("ok" if good else "FAIL", text))
 def read_vars(p):
     return {w[1]: float(w[3]) for w in (l.split() for l in open(p)) if len(w) >= 4 and w[0] == "variable"}
-def read_dump(p):
-    lines = open(p).read().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols, n = lines[i].split()[2:], int(lines[3])
-    a = np.array([[float(x) for x in l.split()] for l in lines[i + 1:i + 1 + n]]).reshape(n, len(cols))
-    return {c: a[:, k] for k, c in enumerate(cols)}
 for s in shapes:
     res = os.path.join(out, s, "results")
     v = read_vars(os.path.join(res, "stage2.vars"))
@@ -91,7 +101,51 @@ for s in shapes:
     check(perm > 0, "%s: %d of %d fines below the top filter at the end" % (s, perm, ins))
     zf = fines["z"]
     check(int(np.sum(zf <= ztop)) == perm, "%s: end dump: %d fines at or below the top filter, time series %d" % (s, int(np.sum(zf <= ztop)), perm))
-# 5. analysis, Fig. 16: mass per size is conserved over the zones, so the zones' gradings (from
+    # 5. force network
+    for label, cpath, ppath in [("end of stage 2", os.path.join(res, "contacts_stage2.txt"), os.path.join(res, "skeleton.dump"))] + \
+            [("stage 3 t = %.3g s" % t, c, p) for t, c, p in stage3_snapshots(res)]:
+        c, g = read_dump(cpath), read_dump(ppath)
+        i1, i2 = c["c_contacts[10]"].astype(int), c["c_contacts[11]"].astype(int)
+        ids = set(g["id"].astype(int).tolist())
+        once = len(set(zip(i1.tolist(), i2.tolist()))) == len(i1) and bool(np.all(i1 < i2))
+        known = all(i in ids for i in np.concatenate([i1, i2]).tolist())
+        if label.startswith("stage 3"):
+            types = dict(zip(g["id"].astype(int).tolist(), g["type"].astype(int).tolist()))
+            known &= all(types[a] == 2 or types[b] == 2 for a, b in zip(i1.tolist(), i2.tolist()))
+        check(once and known, "%s: %s: %d contacts, each once, between grains of the dump%s"
+              % (s, label, len(i1), " (each with a fine: skeleton frozen)" if label.startswith("stage 3") else ""))
+    snaps = stage3_snapshots(res)
+    check(len(snaps) >= 3 and abs(snaps[-1][0] - float(default["TEND"])) < 1e-6,
+          "%s: %d stage-3 snapshots, the last at t = %.4g s (TEND %s)" % (s, len(snaps), snaps[-1][0] if snaps else -1, default["TEND"]))
+    c = read_dump(os.path.join(res, "contacts_stage2.txt"))
+    idx = {int(i): k for k, i in enumerate(sk["id"])}
+    F = np.column_stack([c["c_contacts[%d]" % k] + c["c_contacts[%d]" % (k + 3)] for k in (4, 5, 6)])
+    k1 = np.array([idx[int(i)] for i in c["c_contacts[10]"]]); k2 = np.array([idx[int(i)] for i in c["c_contacts[11]"]])
+    net, mag = np.zeros((len(sk["id"]), 3)), np.zeros(len(sk["id"]))
+    np.add.at(net, k1, F); np.add.at(net, k2, -F)  # the force on the second atom is minus the first's
+    np.add.at(mag, k1, np.linalg.norm(F, axis=1)); np.add.at(mag, k2, np.linalg.norm(F, axis=1))
+    rho = np.hypot(sk["x"], sk["y"])
+    free = (rho + sk["radius"] < 0.025 - 1e-4) & (sk["z"] - sk["radius"] > 1e-4) & (sk["z"] + sk["radius"] < ztop - 1e-4) & (mag > 0)
+    imb = float(np.sum(np.linalg.norm(net[free], axis=1)) / np.sum(mag[free]))
+    if "diameter" in sk:
+        check(imb < 0.01, "%s: force balance of the %d grains away from the walls: sum |sum F| / sum |F| = %.2e (tol 0.01)" % (s, int(free.sum()), imb))
+    else:
+        print("info %s: force balance of the %d grains away from the walls: sum |sum F| / sum |F| = %.2e (not at rest: only reported)" % (s, int(free.sum()), imb))
+    fnrows = [r for r in csv.DictReader(open(os.path.join(out, "analysis", "force_network.csv")))
+              if r["shape"] == s and r["snapshot"] == "end of stage 2" and r["pair"] == "all" and r["contact_type"] == "all"]
+    sh, ld = float(fnrows[0]["strong_percent_of_contacts"]), float(fnrows[0]["strong_percent_of_normal_load"])
+    check(25 <= sh <= 50 and 55 <= ld <= 90, "%s: strong contacts %.1f %% of the skeleton's, carrying %.1f %% of its normal load (25-50, 55-90)" % (s, sh, ld))
+    # 6. pore sections
+    vc = next(r for r in csv.DictReader(open(os.path.join(out, "analysis", "section_volume_check.csv"))) if r["shape"] == s)
+    check(float(vc["worst_relative_error_per_grain"]) < 1e-6 and abs(float(vc["raster_solid_volume_over_grain_volume"]) - 1) < 0.02,
+          "%s: section areas over height = grain volume to %s (%s grains, tol 1e-6); raster solid volume / grain volume %s (tol 0.02)"
+          % (s, vc["worst_relative_error_per_grain"], vc["grains"], vc["raster_solid_volume_over_grain_volume"]))
+    sec = [r for r in csv.DictReader(open(os.path.join(out, "analysis", "pore_sections_summary.csv"))) if r["shape"] == s]
+    nsec = float(np.mean([float(r["section_porosity"]) for r in sec]))
+    check(abs(nsec - v["POROSITY"]) < 0.05 and all(int(r["pores"]) > 0 for r in sec),
+          "%s: %d sections, pores %s, mean section porosity %.4f vs skeleton %.4f (tol 0.05)"
+          % (s, len(sec), "/".join(r["pores"] for r in sec), nsec, v["POROSITY"]))
+# 7. analysis, Fig. 16: mass per size is conserved over the zones, so the zones' gradings (from
 #    the CSV) weighted by the zones' masses (from the end dump, the analysis' default boundaries)
 #    give the inlet grading back, to the CSV's rounding
 rows = list(csv.DictReader(open(os.path.join(out, "analysis", "fig16_grading.csv"))))
@@ -113,10 +167,12 @@ for s in shapes:
     check(worst < 0.01, "%s: zone gradings weighted by zone mass give the inlet grading back (worst %.4f %%-points, tol 0.01)" % (s, worst))
 sys.exit(0 if ok else 1)
 PYEOF
-# 6. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
+# 8. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
 #    stages do the same operations in the same order per pair (canonical pair order), so the
 #    skeleton must match to 1e-9; idemFoam's parallel solvers round differently, so the fines
 #    may differ by a few: each zone count within 3 % of the inserted fines (measured: 1 fine).
+#    The skeleton's force network (end of stage 2) lists the same contacts, each once, with the
+#    same normal forces (relative 1e-6 of the mean).
 if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   start=$(date +%s)
   if ! SHAPES=sphere SCALE=mini NP=2 NP_CFD=2 IDEM_RUN="$IDEM_RUN" bash "$SRC/cases/suffusion/run.sh" "$out.np2" > "$SCRATCH/run2.txt" 2>&1; then
@@ -124,7 +180,7 @@ if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   fi
   grep SUMMARY "$SCRATCH/run2.txt"
   echo "2 + 2 ranks took $(( $(date +%s) - start )) s"
-  "$PY" - "$out/sphere/results" "$out.np2/sphere/results" <<'PYEOF'
+  "$PY" - "$out/sphere/results" "$out.np2/sphere/results" "$SRC/cases/suffusion/analysis" <<'PYEOF'
 import sys, csv
 def last(res):
     rows = [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
@@ -141,6 +197,18 @@ bad = [r for r in b if int(r["inserted"]) != int(r["present"]) or int(r["lost"])
 check(not bad, "2+2 ranks: %d time-series lines, inserted = present, nothing lost" % len(b))
 na, nb = porosity(sys.argv[1]), porosity(sys.argv[2])
 check(abs(na - nb) <= 1e-9, "2+2 ranks: skeleton porosity %.12f vs 1+1 ranks %.12f (tol 1e-9)" % (nb, na))
+sys.path.insert(0, sys.argv[3])
+from suffusion_io import read_dump
+def contacts(res):
+    c = read_dump(res + "/contacts_stage2.txt")
+    key = list(zip(c["c_contacts[10]"].astype(int).tolist(), c["c_contacts[11]"].astype(int).tolist()))
+    fn = (c["c_contacts[4]"] ** 2 + c["c_contacts[5]"] ** 2 + c["c_contacts[6]"] ** 2) ** 0.5
+    return dict(zip(key, fn.tolist())), len(key)
+(ca, na_), (cb, nb_) = contacts(sys.argv[1]), contacts(sys.argv[2])
+mean = sum(ca.values()) / max(len(ca), 1)
+worst = max((abs(ca[k] - cb[k]) for k in ca if k in cb), default=float("inf")) / mean
+check(set(ca) == set(cb) and na_ == len(ca) and nb_ == len(cb) and worst < 1e-6,
+      "2+2 ranks: end of stage 2, %d contacts (1+1: %d), each once, same pairs, normal forces within %.1e of the mean (tol 1e-6)" % (nb_, na_, worst))
 ins = int(a[-1]["inserted"])
 for zone in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
     za, zb = int(a[-1][zone]), int(b[-1][zone])
@@ -148,4 +216,4 @@ for zone in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
 sys.exit(0 if ok else 1)
 PYEOF
 fi
-echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters, 1+1 vs 2+2 ranks)"
+echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters, force network, pore sections, 1+1 vs 2+2 ranks)"

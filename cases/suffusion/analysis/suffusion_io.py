@@ -1,0 +1,63 @@
+"""Readers of the files a cases/suffusion run writes (shared by the analysis modules here).
+
+read_vars   LIGGGHTS 'variable NAME equal VALUE' files (stage*.vars);
+read_timeseries  fines_timeseries.csv -> {column: array};
+read_dump   one frame of a LIGGGHTS `dump custom` or `dump local` file -> {column: array}, plus
+            the time step under the key "_step";
+stage3_snapshots  the force-network snapshots of stage 3 (contacts_<step>.txt with the
+            particles_<step>.dump of the same step) and their times since the start of stage 3.
+"""
+import csv
+import glob
+import os
+import re
+
+import numpy as np
+
+
+def read_vars(path):
+    """LIGGGHTS 'variable NAME equal VALUE' lines -> dict of floats."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if len(w) >= 4 and w[0] == "variable" and w[2] == "equal":
+                out[w[1]] = float(w[3])
+    return out
+
+
+def read_timeseries(path):
+    rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
+    head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    return {k: data[:, i] for i, k in enumerate(head)}
+
+
+def read_dump(path):
+    """A LIGGGHTS custom or local dump (one frame) -> dict column -> array; "_step" the step."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS") or l.startswith("ITEM: ENTRIES"))
+    cols = lines[i].split()[2:]
+    n = int(lines[3])
+    data = np.array([[float(x) for x in l.split()] for l in lines[i + 1:i + 1 + n]], dtype=float).reshape(n, len(cols))
+    out = {c: data[:, k] for k, c in enumerate(cols)}
+    out["_step"] = int(lines[1])
+    return out
+
+
+def stage3_snapshots(results):
+    """[(t, contacts file, particles file)] of stage 3, sorted by time; t = (step - S0) DT3 from
+    stage3.vars. Empty if the run wrote no snapshots (or stage 3 did not finish)."""
+    vpath = os.path.join(results, "stage3.vars")
+    if not os.path.exists(vpath):
+        return []
+    v = read_vars(vpath)
+    if "S0" not in v or "DT3" not in v:
+        return []
+    out = []
+    for c in glob.glob(os.path.join(results, "contacts_*.txt")):
+        m = re.match(r"contacts_(\d+)\.txt$", os.path.basename(c))
+        p = os.path.join(results, "particles_%s.dump" % m.group(1)) if m else None
+        if m and os.path.exists(p):
+            out.append(((int(m.group(1)) - v["S0"]) * v["DT3"], c, p))
+    return sorted(out)
