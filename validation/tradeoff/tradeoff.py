@@ -1,0 +1,555 @@
+#!/usr/bin/python3
+"""The speed/accuracy trade study (issue 6; README.md here). Called by run.sh.
+
+For every knob a list of settings is run on the same scene(s); each run reports its cost (CPU
+seconds of all its processes per simulated second and per particle, and the peak resident set)
+and its error measures; the error of a setting is its relative difference from the knob's
+reference setting (the most accurate one), and where theory gives the answer, from theory too.
+Writes results/<knob>.csv and .png, results/summary.md and results/runs.csv."""
+import csv, math, os, re, shutil, subprocess, sys, time
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "../.."))
+RES = os.environ.get("TRADE_RESULTS", os.path.join(HERE, "results"))
+WORK = os.environ["TRADE_WORKDIR"]
+QUICK = "--quick" in sys.argv
+ONLY = [a.split("=", 1)[1].split(",") for a in sys.argv if a.startswith("--only=")]
+ONLY = ONLY[0] if ONLY else None
+os.makedirs(RES, exist_ok=True)
+MEASURE = os.path.join(WORK, "measure.txt")
+
+# The DEM scenes are validation/polyhedra's scripts (in.pack, in.restitution), run through its
+# helpers; LIGGGHTS is called through measure.py so that every run's CPU time and peak memory
+# are recorded.
+REAL_EXE = os.environ["LIGGGHTS_IDEM"]
+wrapper = os.path.join(WORK, "liggghts-measured")
+with open(wrapper, "w") as f:
+    f.write('#!/bin/sh\nexec /usr/bin/python3 %s "$TRADE_MEASURE" %s "$@"\n' % (os.path.join(HERE, "measure.py"), REAL_EXE))
+os.chmod(wrapper, 0o755)
+os.environ["LIGGGHTS_EXE"] = wrapper
+os.environ["POLY_WORKDIR"] = os.path.join(WORK, "dem")
+sys.path.insert(0, os.path.join(ROOT, "validation/polyhedra"))
+sys.path.insert(0, os.path.join(ROOT, "tests/integration/idemfoam_lib"))
+import validate as vp        # noqa: E402  (pack, impact, mc_porosity)
+import foamfields as ff      # noqa: E402
+
+STAMP = open(os.path.join(RES, "stamp.txt")).read().strip()
+
+
+def measured(fn, *a, **k):
+    """Call fn (which runs one or more programs through the wrapper) and return (result,
+    cpu seconds, peak RSS in MB) of the programs it ran."""
+    os.environ["TRADE_MEASURE"] = MEASURE
+    if os.path.exists(MEASURE):
+        os.remove(MEASURE)
+    out = fn(*a, **k)
+    rows = [l.split() for l in open(MEASURE)] if os.path.exists(MEASURE) else []
+    cpu = sum(float(r[0]) for r in rows)
+    rss = max([int(r[1]) for r in rows] or [0]) / 1024.0
+    return out, cpu, rss
+
+
+# ---------------------------------------------------------------- material and Rayleigh time
+RHO, NU, L_GRAIN = 2650.0, 0.3, 0.005
+
+
+def rayleigh_time(E, L=L_GRAIN, rho=RHO, nu=NU):
+    """T_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766), r the equivalent radius (as fix
+    nve/polyhedron's warning and LIGGGHTS's fix check/timestep/gran)."""
+    G = E / (2 * (1 + nu))
+    return math.pi * 0.5 * L * math.sqrt(rho / G) / (0.1631 * nu + 0.8766)
+
+
+# ---------------------------------------------------------------- DEM scenes
+NP_PACK = int(os.environ.get("TRADE_NP", "150" if QUICK else "300"))
+TSETTLE = 0.08 if QUICK else 0.15
+
+
+def steps_of(tag):
+    text = open(os.path.join(WORK, "dem", tag + ".screen")).read()
+    return sum(int(m) for m in re.findall(r"for (\d+) steps with", text))
+
+
+def scene_pack(tag, kind="polyhedron", nc=25, ar=1.0, **var):
+    """Pour NP_PACK grains (L = 5 mm) into the paper's 50 mm cylinder, settle under gravity.
+    Error measure: porosity of the central sub-volume (Monte-Carlo on the true shapes)."""
+    var.setdefault("DT", 2.0e-5)
+    p = vp.pack(tag, kind, nc, ar, NP_PACK, 0.025, L_GRAIN, TSETTLE, **var)
+    if p is None:
+        return None
+    # stability criteria: every grain still in the cylinder, and the packing at rest (a settled
+    # packing of these grains ends below 1e-5 J; validation/polyhedra: typically 1e-7 J)
+    if p["n"] < NP_PACK:
+        return dict(failed="unstable: %d of %d grains lost" % (NP_PACK - p["n"], NP_PACK))
+    if not p["ke_end"] <= 1e-5:
+        return dict(failed="unstable: kinetic energy at the end %.3g J (a settled packing: < 1e-5 J)" % p["ke_end"])
+    return dict(metrics={"porosity": p["por"]}, sim_time=steps_of(tag) * float(var["DT"]), particles=p["n"])
+
+
+def scene_impact(tag, kind="polyhedron", nc=25, ar=1.0, **var):
+    """12 grains thrown at a plane at 45 degrees (v_z = -0.5, v_x = 0.5 m/s), no gravity, in
+    random orientations. Error measures: mean normal restitution and mean rebound angle."""
+    var.setdefault("DT", 2.0e-6)
+    r = vp.impact(tag, kind, nc, ar, VX=0.5, **var)
+    if r is None:
+        return None
+    return dict(metrics={"restitution": float(np.mean(r["e"])),
+                         "rebound_angle_deg": float(np.mean(r["rebound_angle_deg"]))},
+                sim_time=0.02, particles=12)
+
+
+# ---------------------------------------------------------------- coupled scenes
+IDEM_RUN = os.path.join(ROOT, "foam-coupler/launcher/idem-run")
+
+
+def edit(path, subs):
+    s = open(path).read()
+    for a, b in subs:
+        n = len(re.findall(a, s))
+        if n == 0:
+            raise RuntimeError("tradeoff: pattern %r not found in %s" % (a, path))
+        s = re.sub(a, b, s)
+    open(path, "w").write(s)
+
+
+SEGMENT_BYTES = {}
+
+
+def idem_run(case):
+    """Run a coupled case with idem-run, measured; records the size of its exchange segment
+    (/dev/shm, polled while it runs) in SEGMENT_BYTES[case]."""
+    seg = subprocess.check_output([os.environ["IDEM_SEGMENT_TOOL"], "name", case + "/cfd"], text=True).strip()
+    shm = "/dev/shm/" + seg.lstrip("/")
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "measure.py"), MEASURE, "bash", IDEM_RUN, "-q", case]
+    size = 0
+    with open(case + ".log", "w") as f:
+        proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT)
+        while proc.poll() is None:
+            try:
+                size = max(size, os.stat(shm).st_size)
+            except OSError:
+                pass
+            time.sleep(0.05)
+    SEGMENT_BYTES[case] = size
+    if proc.returncode != 0:
+        print("coupled run %s failed:\n%s" % (case, "".join(open(case + ".log").readlines()[-8:])))
+    return proc.returncode == 0
+
+
+def scene_settling(tag, every=100, implicit="yes", drag="HuilinGidaspow"):
+    """cases/settling-sphere: one 0.5 mm sphere settling in water, DEM step 1e-5 s, CFD step
+    = every x 1e-5 s. Error measure: the settling velocity, mean over 0.12-0.18 s (terminal,
+    before the sphere crosses a cell face at 0.19 s)."""
+    case = os.path.join(WORK, tag)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "cases/settling-sphere"), case)
+    dt_cfd = every * 1e-5
+    edit(case + "/dem/in.liggghts", [(r"every 100 implicit yes", "every %d implicit %s" % (every, implicit))])
+    edit(case + "/cfd/system/controlDict", [(r"deltaT 0.001;", "deltaT %.10g;" % dt_cfd),
+                                           (r"writeInterval 100;", "writeInterval %d;" % max(1, round(0.1 / dt_cfd)))])
+    edit(case + "/cfd/constant/couplingProperties", [(r"implicit +yes;", "implicit %s;" % implicit),
+                                                     (r"type HuilinGidaspow;", "type %s;" % drag)])
+    if not idem_run(case):
+        return None
+    lines = open(case + "/dem/settling.dump").read().split("\n")
+    t, vz = [], []
+    for i, l in enumerate(lines):
+        if l.startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+        if l.startswith("ITEM: ATOMS"):
+            if not lines[i + 1].strip() or lines[i + 1].startswith("ITEM"):
+                return dict(failed="unstable: the sphere left the domain by t = %g s" % (step * 1e-5))
+            t.append(step * 1e-5)
+            vz.append(float(lines[i + 1].split()[2]))
+    t, vz = np.array(t), np.array(vz)
+    sel = (t >= 0.12) & (t <= 0.18)
+    if not np.all(np.isfinite(vz)):
+        return dict(failed="unstable: NaN velocity")
+    return dict(metrics={"settling_velocity": float(-vz[sel].mean())}, sim_time=0.3, particles=1)
+
+
+BED_MU, BED_RHO, BED_D, BED_N = 1e-3, 1000.0, 0.003, 1 - math.pi / 6
+
+
+def ergun_dp(U, n, d=BED_D):
+    return 150 * (1 - n)**2 * BED_MU * U / (n**3 * d * d) + 1.75 * (1 - n) * BED_RHO * U**2 / (n**3 * d)
+
+
+def scene_bed(tag, cell_mm=6.0, voidfraction="divided", drag="HuilinGidaspow"):
+    """cases/packed-bed: 432 fixed 3 mm spheres on a simple cubic lattice (n = 1 - pi/6) filling
+    an 18 x 18 x 36 mm column, cells of cell_mm. Error measure: dP/L at the last plateau
+    (U = 10 mm/s, t = 0.15 s), first to last cell layer."""
+    case = os.path.join(WORK, tag)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(os.path.join(ROOT, "cases/packed-bed"), case)
+    nx, nz = round(18 / cell_mm), round(36 / cell_mm)
+    edit(case + "/cfd/system/blockMeshDict", [(r"\(3 3 6\)", "(%d %d %d)" % (nx, nx, nz))])
+    vf = "type centre;" if voidfraction == "centre" else "type divided;"
+    edit(case + "/cfd/constant/couplingProperties", [(r"type divided;", vf), (r"type HuilinGidaspow;", "type %s;" % drag)])
+    if not idem_run(case):
+        return None
+    d = os.path.join(case, "cfd", "0.15")
+    p = ff.internal(os.path.join(d, "p")).reshape(nz, nx * nx).mean(axis=1)
+    n = ff.internal(os.path.join(d, "voidfraction"))
+    U = ff.patch(os.path.join(d, "phi"), "outlet").sum() / 0.018**2
+    dpdl = (p[0] - p[-1]) * BED_RHO / ((36 - cell_mm) * 1e-3)
+    return dict(metrics={"dPdL": float(dpdl)}, sim_time=0.15, particles=432,
+                theory={"dPdL": ergun_dp(U, BED_N)},
+                info="n mean %.4f, min %.4f, max %.4f (exact %.4f)" % (n.mean(), n.min(), n.max(), BED_N))
+
+
+def scene_water_entry(tag, area="projected", ar=1.5):
+    """validation/coupling/water-entry: one 30 mm polyhedron (AR, 25 corners) released in a
+    water column. Error measure: the mean fall speed over 0.4-0.6 s (terminal; validation/coupling
+    takes 0.5-0.8 s, which a faster grain does not reach before it leaves the column)."""
+    case = os.path.join(WORK, tag)
+    shutil.rmtree(case, ignore_errors=True)
+    subprocess.check_call(["bash", os.path.join(ROOT, "validation/coupling/water-entry/make_case.sh"), case, str(ar), "15485863"],
+                          stdout=subprocess.DEVNULL)
+    if area != "projected":
+        edit(case + "/cfd/constant/couplingProperties", [(r"area +projected;", "area              sphere;")])
+    if not idem_run(case):
+        return None
+    a = []
+    for blk in open(case + "/dem/entry.dump").read().split("ITEM: TIMESTEP")[1:]:
+        ls = blk.strip().split("\n")           # step, ..., ITEM: ATOMS ..., the one atom
+        if not ls[-1].startswith("ITEM"):       # (no atom: it fell out of the column's bottom)
+            a.append((int(ls[0]) * 1e-4, float(ls[-1].split()[2])))
+    a = np.array(a)
+    sel = (a[:, 0] >= 0.4) & (a[:, 0] <= 0.6)
+    if a[-1, 0] < 0.6:
+        return dict(failed="the grain fell out of the column before t = 0.6 s")
+    return dict(metrics={"fall_speed": float(-a[sel, 1].mean())}, sim_time=0.8, particles=1)
+
+
+def scene_suffusion(tag, **over):
+    """cases/suffusion at its mini scale (spheres unless SHAPES says otherwise), with NAME VALUE
+    overrides. Error measures at the end: the share of the inserted fines that are permeable
+    (below the top filter, Fig. 12), that left through the bottom filter, and the porosity of
+    the consolidated skeleton."""
+    out = os.path.join(WORK, tag)
+    shutil.rmtree(out, ignore_errors=True)
+    env = dict(os.environ)
+    for k in ("SHAPES", "AR", "NP", "NP_CFD", "SCALE"):    # run.sh's environment, not in.suffusion's
+        if k in over:
+            env[k] = str(over.pop(k))
+    env.setdefault("SHAPES", "sphere")
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "measure.py"), MEASURE, "bash", os.path.join(ROOT, "cases/suffusion/run.sh"), out]
+    for k, v in over.items():
+        cmd += [k, str(v)]
+    with open(out + ".log", "w") as f:
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, env=env)
+    if rc != 0:
+        return dict(failed="cases/suffusion/run.sh failed: " + "".join(open(out + ".log").readlines()[-3:]).strip())
+    shape = env["SHAPES"].split()[0]
+    rows = list(csv.DictReader(open(os.path.join(out, shape, "results", "fines_timeseries.csv"))))
+    last = rows[-1]
+    ins = float(last["inserted"])
+    summ = next(l for l in open(out + ".log") if l.startswith("SUMMARY"))
+    por = float(re.search(r"porosity=(\S+)", summ).group(1))
+    n = int(last["present"]) + int(last["coarse"])
+    return dict(metrics={"permeable_share": float(last["permeable"]) / ins, "out_share": float(last["below_bottom_filter"]) / ins,
+                         "porosity": por}, sim_time=float(last["t"]), particles=n,
+                info="inserted %d, lost %s" % (ins, last["lost"]))
+
+
+# ---------------------------------------------------------------- the knobs
+E_PACK = 1e7      # validation/polyhedra's softened modulus (10 MPa)
+TR_PACK = rayleigh_time(E_PACK)
+
+
+def knobs():
+    K = []
+    ncs = [8, 25, 100] if QUICK else [8, 12, 25, 50, 100]
+    K.append(dict(name="shape_resolution", title="shape resolution (corners; AR 1 quasi-spheres)",
+                  ref="100 corners", settings=[("sphere", dict(kind="sphere"))] +
+                  [("%d corners" % n, dict(nc=n)) for n in ncs], scenes=[scene_pack, scene_impact]))
+    K.append(dict(name="narrow_phase", title="narrow phase (detection fast: GJK/EPA + clipped manifold; exact: overlap volume)",
+                  ref="exact", settings=[("fast", dict(DET="fast")), ("exact", dict(DET="exact"))],
+                  scenes=[scene_pack, scene_impact]))
+    skins = [0.25, 1.0, 4.0] if QUICK else [0.25, 0.5, 1.0, 2.0, 4.0]
+    K.append(dict(name="skin", title="neighbour skin (the paper's predetermined distance) [mm]",
+                  ref="1 mm", settings=[("%g mm" % s, dict(SKIN=s * 1e-3)) for s in skins], scenes=[scene_pack]))
+    fr = [0.05, 0.2, 0.8] if QUICK else [0.05, 0.1, 0.2, 0.4, 0.8]
+    K.append(dict(name="time_step", title="DEM time step / Rayleigh time (E = 10 MPa, T_R = %.3g s)" % TR_PACK,
+                  ref="0.05 T_R", settings=[("%g T_R" % f, dict(DT=f * TR_PACK)) for f in fr],
+                  scenes=[scene_pack, scene_impact]))
+    Es = [1e8, 1e7, 1e6] if QUICK else [1e8, 3e7, 1e7, 3e6, 1e6]
+    K.append(dict(name="stiffness", title="Young's modulus (paper 100 MPa), time step 0.1 T_R(E)",
+                  ref="E 1e+08 Pa", settings=[("E %.0e Pa" % E, dict(EMOD=E, DT=0.1 * rayleigh_time(E))) for E in Es],
+                  scenes=[scene_pack, scene_impact]))
+    ev = [10, 100, 1000] if QUICK else [10, 20, 50, 100, 200, 500, 1000]
+    K.append(dict(name="coupling_interval", title="coupling interval (DEM steps of 1e-5 s per CFD step), implicit drag",
+                  ref="every 10", settings=[("every %d" % e, dict(every=e)) for e in ev], scenes=[scene_settling]))
+    ei = [100, 2000] if QUICK else [100, 1000, 2000]
+    K.append(dict(name="momentum_coupling", title="explicit vs semi-implicit drag (settling sphere)",
+                  ref="implicit every 10", settings=[("implicit every 10", dict(every=10))] +
+                  [("%s every %d" % (m, e), dict(every=e, implicit="yes" if m == "implicit" else "no"))
+                   for e in ei for m in ("implicit", "explicit")], scenes=[scene_settling]))
+    cells = [3.0, 4.5, 9.0] if QUICK else [3.0, 3.6, 4.5, 6.0, 9.0]
+    K.append(dict(name="cell_size_voidfraction", title="CFD cell size [mm] x void-fraction model (lattice bed of 3 mm spheres)",
+                  ref="divided 3 mm", settings=[("%s %g mm" % (m, c), dict(cell_mm=c, voidfraction=m))
+                                                for m in ("divided", "centre") for c in cells], scenes=[scene_bed]))
+    laws = ["HuilinGidaspow", "Ergun", "WenYu", "DiFelice"]
+    K.append(dict(name="drag_law", title="drag law (the paper: Huilin-Gidaspow)", ref="HuilinGidaspow",
+                  settings=[(l, dict(drag=l)) for l in laws], scenes=[scene_bed, scene_settling]))
+    K.append(dict(name="drag_area", title="drag on the projected area A' vs the equivalent sphere (one AR 1.5 polyhedron falling in water)",
+                  ref="projected", settings=[("projected", dict(area="projected")), ("sphere", dict(area="sphere"))],
+                  scenes=[scene_water_entry]))
+    if not QUICK:
+        K.append(dict(name="suffusion_coupling_interval", title="coupling interval on the suffusion mini scene (spheres; DEM step 2e-5 s)",
+                      ref="CFDEVERY 10", settings=[("CFDEVERY %d" % e, dict(CFDEVERY=e)) for e in (10, 20, 50, 100)],
+                      scenes=[scene_suffusion]))
+        # issue 5's regression: the polyhedral path converges to the sphere path as the corner
+        # count grows (AR 1 quasi-spheres)
+        K.append(dict(name="suffusion_quasi_spheres", title="suffusion mini scene: AR 1 quasi-spheres of N corners against spheres",
+                      ref="sphere", settings=[("sphere", dict())] +
+                      [("%d corners" % n, dict(SHAPES="polyhedron", NCORNERS=n)) for n in (8, 25, 100)],
+                      scenes=[scene_suffusion]))
+        K.append(dict(name="suffusion_per_type", title="suffusion mini scene: per-type shapes (coarse / fines)",
+                      ref="25 corners", settings=[("25 corners", dict(SHAPES="polyhedron", NCORNERS=25)),
+                                                  ("coarse 25 corners, fine spheres", dict(SHAPES="polyhedron", NCORNERS=25, FINESPHERE=1)),
+                                                  ("sphere", dict())],
+                      scenes=[scene_suffusion]))
+    return K
+
+
+def run_lmp(exe, script, tag, **var):
+    """One LIGGGHTS run (exe: the stock liggghts or liggghts-idem) through measure.py; returns
+    (screen text or None, cpu s, peak MB)."""
+    os.environ["TRADE_MEASURE"] = MEASURE
+    if os.path.exists(MEASURE):
+        os.remove(MEASURE)
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "measure.py"), MEASURE, exe, "-in", os.path.join(HERE, "in", script), "-log", "none"]
+    for k, v in var.items():
+        cmd += ["-var", k, str(v)]
+    d = os.path.join(WORK, "model_only")
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, tag + ".screen"), "w") as f:
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=d)
+    r = open(MEASURE).read().split()
+    text = open(os.path.join(d, tag + ".screen")).read()
+    return (text if rc == 0 and "ERROR" not in text else None), float(r[0]), int(r[1]) / 1024.0
+
+
+def last_ke(text):
+    rows = [l.split() for l in text.splitlines() if re.match(r"^\s*\d+\s+\d+\s+\S+\s*$", l)]
+    return float(rows[-1][2]) if rows else float("nan")
+
+
+def model_only():
+    """A scene pays nothing for what it does not ask for: measured ratios (results/model_only.csv)."""
+    reps = 1 if QUICK else 3
+    npart, nsteps = (300, 5000) if QUICK else (1000, 15000)
+    rows = []
+    # 1. LIGGGHTS's own styles only: stock liggghts vs liggghts-idem (alternating, minimum CPU)
+    best = {}
+    for i in range(reps):
+        for name, exe in (("stock liggghts", "/usr/bin/liggghts"), ("liggghts-idem", REAL_EXE)):
+            text, cpu, rss = run_lmp(exe, "pour_stock.in", "pour_%s_%d" % (name.split()[0], i), NP=npart, NSTEPS=nsteps)
+            b = best.setdefault(name, dict(cpu=cpu, rss=rss, ke=last_ke(text) if text else float("nan")))
+            b["cpu"], b["rss"] = min(b["cpu"], cpu), max(b["rss"], rss)
+    a, b = best["stock liggghts"], best["liggghts-idem"]
+    rows.append(("sphere pour, LIGGGHTS styles only (%d spheres, %d steps)" % (npart, nsteps), "liggghts-idem / stock liggghts",
+                 b["cpu"] / a["cpu"], b["rss"] / a["rss"], "kinetic energy at the end %.12g vs %.12g" % (b["ke"], a["ke"])))
+    # 2. rotation off where no force depends on it (mu = 0): fix nve vs nve/sphere
+    res = {}
+    for i in range(reps):
+        for integ in ("nve/sphere", "nve"):
+            text, cpu, rss = run_lmp(REAL_EXE, "pour_stock.in", "rot_%s_%d" % (integ.replace("/", "_"), i), NP=npart, NSTEPS=nsteps, MU=0.0, INTEGR=integ)
+            r = res.setdefault(integ, dict(cpu=cpu, rss=rss, ke=last_ke(text) if text else float("nan")))
+            r["cpu"] = min(r["cpu"], cpu)
+    a, b = res["nve/sphere"], res["nve"]
+    rows.append(("sphere pour, mu = 0 (%d spheres)" % npart, "rotation off (fix nve) / on (fix nve/sphere)", b["cpu"] / a["cpu"], b["rss"] / a["rss"],
+                 "kinetic energy at the end %.12g vs %.12g (%.1e relative)" % (b["ke"], a["ke"], abs(b["ke"] - a["ke"]) / a["ke"])))
+    return rows
+
+
+# ---------------------------------------------------------------- running and reporting
+RESULTS_SEEN = {}     # (scene, settings) -> (tag, result, cpu, rss): a setting shared by two knobs runs once
+
+
+def run_knob(k):
+    rows = []
+    for label, par in k["settings"]:
+        for scene in k["scenes"]:
+            tag = re.sub(r"[^A-Za-z0-9]+", "_", "%s_%s_%s" % (k["name"], scene.__name__[6:], label))
+            t0 = time.time()
+            key = (scene.__name__, tuple(sorted((a, str(b)) for a, b in par.items())))
+            if key in RESULTS_SEEN:
+                tag, res, cpu, rss = RESULTS_SEEN[key]
+            else:
+                res, cpu, rss = measured(scene, tag, **dict(par))
+                RESULTS_SEEN[key] = (tag, res, cpu, rss)
+            ok = res is not None and "failed" not in res
+            row = dict(knob=k["name"], setting=label, scene=scene.__name__[6:], ok=ok, cpu_s=cpu, peak_rss_MB=rss)
+            if not ok:
+                row["info"] = res["failed"] if res else "the run failed (see its screen/log in %s)" % WORK
+            if os.path.join(WORK, tag) in SEGMENT_BYTES:
+                row["segment_bytes"] = SEGMENT_BYTES[os.path.join(WORK, tag)]
+            if ok:
+                row["cost"] = cpu / (res["sim_time"] * res["particles"])
+                row["particles"] = res["particles"]
+                row.update(res["metrics"])
+                for m, v in res.get("theory", {}).items():
+                    row[m + "_theory"] = v
+                row["info"] = res.get("info", "")
+            print("  %-24s %-10s %s cpu %.1f s, %.0f MB, %s (%.0f s)" % (label, row["scene"], "ok " if ok else "FAILED " + row["info"],
+                  cpu, rss, ", ".join("%s %.6g" % (m, v) for m, v in (res or {}).get("metrics", {}).items()),
+                  time.time() - t0), flush=True)
+            rows.append(row)
+    # errors against the reference setting of the same scene
+    for r in rows:
+        ref = next((q for q in rows if q["setting"] == k["ref"] and q["scene"] == r["scene"]), None)
+        for m in METRICS.get(r["scene"], []):
+            if r.get("ok") and ref and ref.get("ok") and m in r:
+                r[m + "_err"] = abs(r[m] - ref[m]) / abs(ref[m])
+                if m + "_theory" in r:
+                    r[m + "_err_theory"] = abs(r[m] - r[m + "_theory"]) / abs(r[m + "_theory"])
+    return rows
+
+
+METRICS = {"pack": ["porosity"], "impact": ["restitution", "rebound_angle_deg"], "settling": ["settling_velocity"],
+           "bed": ["dPdL"], "water_entry": ["fall_speed"], "suffusion": ["permeable_share", "out_share", "porosity"]}
+
+
+def write_knob(k, rows):
+    cols = ["knob", "setting", "scene", "ok", "cpu_s", "peak_rss_MB", "particles", "cost"]
+    extra = sorted({c for r in rows for c in r} - set(cols) - {"info"})
+    with open(os.path.join(RES, k["name"] + ".csv"), "w", newline="") as f:
+        f.write("# %s\n# %s; reference setting: %s; cost = CPU s of all processes / (simulated s x particles)\n"
+                % (STAMP.replace("\n", "; "), k["title"], k["ref"]))
+        w = csv.writer(f)
+        w.writerow(cols + extra + ["info"])
+        for r in rows:
+            w.writerow([r.get(c, "") for c in cols + extra + ["info"]])
+    scenes = [s.__name__[6:] for s in k["scenes"]]
+    panels = [(s, m) for s in scenes for m in METRICS[s]]
+    fig, axs = plt.subplots(1, len(panels), figsize=(4.8 * len(panels), 4), squeeze=False)
+    for ax, (s, m) in zip(axs[0], panels):
+        pts = [r for r in rows if r["scene"] == s and r.get("ok") and m + "_err" in r]
+        for r in pts:
+            e = max(r[m + "_err"], 1e-6)
+            ax.plot(r["cost"], e, "o", color="k" if r["setting"] == k["ref"] else "C0")
+            ax.annotate(r["setting"], (r["cost"], e), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        for t in (0.01, 0.05, 0.10):
+            ax.axhline(t, color="0.7", lw=0.8, ls="--")
+        ax.set_xscale("log"); ax.set_yscale("log")
+        ax.set_xlabel("cost [CPU s / (simulated s x particle)]")
+        ax.set_ylabel("relative error of %s vs %s" % (m, k["ref"]))
+        ax.set_title("%s: %s" % (s, m), fontsize=9)
+    fig.suptitle(k["title"] + "\n" + STAMP.replace("\n", "; "), fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RES, k["name"] + ".png"), dpi=110)
+    plt.close(fig)
+
+
+def summary(all_rows, K, noise, model_rows=None):
+    md = ["# Trade study: cost against accuracy per knob", "", "```", STAMP, "```", "",
+          "Cost = CPU seconds of all processes of a run / (simulated seconds x particles); error = relative",
+          "difference of the error measure from the knob's reference setting (**bold**). Cheapest setting",
+          "that keeps the error within 1 %, 5 %, 10 %: measured in this run. `–` = none.", ""]
+    if noise:
+        md += ["Noise floor of the packing porosity (same setting, insertion seeds %s): relative spread %.2f %%;"
+               % (", ".join(str(s) for s in noise["seeds"]), 100 * noise["spread"]),
+               "a porosity error below it is not a resolved effect of the knob.", ""]
+    for k in K:
+        rows = [r for r in all_rows if r["knob"] == k["name"]]
+        if not rows:
+            continue
+        md += ["## %s" % k["title"], "", "[%s.csv](%s.csv), [%s.png](%s.png)" % (k["name"], k["name"], k["name"], k["name"]), ""]
+        for s in [s.__name__[6:] for s in k["scenes"]]:
+            ms = METRICS[s]
+            hdr = ["setting", "cost", "peak MB"] + ["%s" % m for m in ms] + ["err %s" % m for m in ms]
+            has_theory = any(m + "_err_theory" in r for r in rows for m in ms)
+            if has_theory:
+                hdr += ["err vs theory"]
+            md += ["Scene `%s`:" % s, "", "| " + " | ".join(hdr) + " |", "|" + "---|" * len(hdr)]
+            sr = [r for r in rows if r["scene"] == s]
+            for r in sr:
+                name = "**%s**" % r["setting"] if r["setting"] == k["ref"] else r["setting"]
+                if not r.get("ok"):
+                    md.append("| %s | failed: %s | %.0f |" % (name, r.get("info", ""), r["peak_rss_MB"]) + " |" * (len(hdr) - 3))
+                    continue
+                cells = [name, "%.3g" % r["cost"], "%.0f" % r["peak_rss_MB"]] + ["%.5g" % r[m] for m in ms] + \
+                        ["%.2f %%" % (100 * r[m + "_err"]) if m + "_err" in r else "" for m in ms]
+                if has_theory:
+                    cells += ["; ".join("%.2f %%" % (100 * r[m + "_err_theory"]) for m in ms if m + "_err_theory" in r)]
+                md.append("| " + " | ".join(cells) + " |")
+            md.append("")
+            for m in ms:
+                best = []
+                for tol in (0.01, 0.05, 0.10):
+                    ok = [r for r in sr if r.get("ok") and m + "_err" in r and r[m + "_err"] <= tol]
+                    b = min(ok, key=lambda r: r["cost"]) if ok else None
+                    best.append("%g %%: %s" % (100 * tol, ("%s (%.3g)" % (b["setting"], b["cost"])) if b else "–"))
+                md.append("- cheapest within %s for `%s`" % (", ".join(best), m))
+            md.append("")
+    if model_rows:
+        md += ["## A scene pays only for what it asks for", "", "[model_only.csv](model_only.csv)", "",
+               "| scene | comparison | CPU ratio | peak-memory ratio | same answer? |", "|---|---|---|---|---|"]
+        md += ["| %s | %s | %.3f | %.3f | %s |" % r for r in model_rows]
+        md.append("")
+    seg = [r for r in all_rows if r.get("segment_bytes")]
+    if seg:
+        md += ["Exchange segment of the coupled runs (largest size of /dev/shm/idem.* while the run was alive;",
+               "its arrays are the fields of docs/fix_couple_foam.md the run's models need):", "",
+               "| knob | setting | scene | particles | segment bytes |", "|---|---|---|---|---|"]
+        seen = set()
+        for r in seg:
+            key = (r["scene"], r["setting"])
+            if key not in seen:
+                seen.add(key)
+                md.append("| %s | %s | %s | %s | %d |" % (r["knob"], r["setting"], r["scene"], r.get("particles", ""), r["segment_bytes"]))
+        md.append("")
+    open(os.path.join(RES, "summary.md"), "w").write("\n".join(md) + "\n")
+
+
+def main():
+    t0 = time.time()
+    K = [k for k in knobs() if ONLY is None or k["name"] in ONLY]
+    all_rows = []
+    noise = None
+    if not QUICK and (ONLY is None or "noise" in ONLY or "shape_resolution" in ONLY):
+        seeds = [32452843, 49979687, 67867979]
+        por = []
+        for s in seeds:
+            r, _, _ = measured(scene_pack, "noise_seed%d" % s, SEED=s)
+            if r:
+                por.append(r["metrics"]["porosity"])
+        if len(por) > 1:
+            noise = dict(seeds=seeds, values=por, spread=(max(por) - min(por)) / np.mean(por))
+            print("noise floor: porosity %s, relative spread %.4f" % (por, noise["spread"]), flush=True)
+    for k in K:
+        print("knob %s (reference %s)" % (k["name"], k["ref"]), flush=True)
+        rows = run_knob(k)
+        write_knob(k, rows)
+        all_rows += rows
+        summary(all_rows, K, noise)
+    model_rows = None
+    if ONLY is None or "model_only" in ONLY:
+        print("model only what the scene requires", flush=True)
+        model_rows = model_only()
+        with open(os.path.join(RES, "model_only.csv"), "w", newline="") as f:
+            f.write("# %s\n" % STAMP.replace("\n", "; "))
+            w = csv.writer(f)
+            w.writerow(["scene", "comparison", "cpu_ratio", "peak_rss_ratio", "answer"])
+            w.writerows(model_rows)
+        for r in model_rows:
+            print("  %s: %s: CPU %.3f, peak memory %.3f; %s" % r, flush=True)
+        summary(all_rows, K, noise, model_rows)
+    with open(os.path.join(RES, "runs.csv"), "w", newline="") as f:
+        cols = sorted({c for r in all_rows for c in r})
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(all_rows)
+    failed = [r for r in all_rows if not r.get("ok")]
+    print("trade study: %d runs, %d failed (listed in summary.md), %.0f s" % (len(all_rows), len(failed), time.time() - t0))
+
+
+if __name__ == "__main__":
+    main()
