@@ -114,3 +114,6 @@ EOF
   echo "$summary wall_time=$(( $(date +%s) - start )) s (stage 1 $(stage_time "$t" 1) s, stage 2 $(stage_time "$t" 2) s, stage 3 $(stage_time "$t" 3) s)"
 done
 /usr/bin/python3 "$here/analysis/suffusion_analysis.py" "$out" --shapes $SHAPES
+# where the time went, and the paper scale's cost estimated from it (analysis/cost.md)
+/usr/bin/python3 "$here/analysis/cost.py" "$out" --quiet --shapes $SHAPES \
+  || echo "suffusion: the cost report failed (cases/suffusion/analysis/cost.py $out)" >&2

@@ -165,6 +165,25 @@ for s in shapes:
         recon = sum(at[zone] * float(np.sum(d[m] ** 3)) for zone, m in masks.items() if m.any())
         worst = max(worst, abs(recon / total - at["inlet (all inserted)"]))
     check(worst < 0.01, "%s: zone gradings weighted by zone mass give the inlet grading back (worst %.4f %%-points, tol 0.01)" % (s, worst))
+# 7. regression against the stored sphere reference (cases/suffusion/reference/mini_sphere.csv):
+#    porosity within 0.005 (the spread of the packing between code changes that only reorder
+#    round-off: 0.4036 -> 0.4066 in session 2), skeleton height within 0.5 mm (the Hertz overlap
+#    bound of the load), inserted fines within 1 %, the share of the inserted fines per zone within
+#    3 %-points (the 1+1 vs 2+2 ranks tolerance below); a changed contact law, servo, drag or filter
+#    moves at least one of them further
+if "sphere" in shapes:
+    ref = {r["quantity"]: (float(r["value"]), float(r["tolerance"]))
+           for r in csv.DictReader(l for l in open(os.path.join(os.path.dirname(script), "../reference/mini_sphere.csv")) if not l.startswith("#"))}
+    res = os.path.join(out, "sphere", "results")
+    v = read_vars(os.path.join(res, "stage2.vars"))
+    last = [r for r in csv.DictReader(l for l in open(os.path.join(res, "fines_timeseries.csv")) if not l.startswith("#"))][-1]
+    ins = float(last["inserted"])
+    got = dict(porosity=v["POROSITY"], skeleton_height_m=v["zPlate"], inserted=ins,
+               above_top_filter_share=float(last["above_top_filter"]) / ins,
+               inside_skeleton_share=float(last["inside_skeleton"]) / ins,
+               below_bottom_filter_share=float(last["below_bottom_filter"]) / ins)
+    for q, (want, tol) in ref.items():
+        check(abs(got[q] - want) <= tol, "sphere reference: %s %.6g vs stored %.6g (tol %g)" % (q, got[q], want, tol))
 sys.exit(0 if ok else 1)
 PYEOF
 # 8. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
