@@ -6,7 +6,7 @@ seconds of all its processes per simulated second and per particle, and the peak
 and its error measures; the error of a setting is its relative difference from the knob's
 reference setting (the most accurate one), and where theory gives the answer, from theory too.
 Writes results/<knob>.csv and .png, results/summary.md and results/runs.csv."""
-import csv, math, os, re, shutil, subprocess, sys, time
+import csv, json, math, os, re, shutil, subprocess, sys, time
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
@@ -40,13 +40,19 @@ import foamfields as ff      # noqa: E402
 STAMP = open(os.path.join(RES, "stamp.txt")).read().strip()
 
 
+SEGMENT_BYTES = {}   # coupled case -> largest size of its exchange segment seen (idem_run)
+
+
 def measured(fn, *a, **k):
     """Call fn (which runs one or more programs through the wrapper) and return (result,
     cpu seconds, peak RSS in MB) of the programs it ran."""
     os.environ["TRADE_MEASURE"] = MEASURE
     if os.path.exists(MEASURE):
         os.remove(MEASURE)
+    SEGMENT_BYTES.clear()
     out = fn(*a, **k)
+    if SEGMENT_BYTES and isinstance(out, dict):
+        out["segment_bytes"] = max(SEGMENT_BYTES.values())
     rows = [l.split() for l in open(MEASURE)] if os.path.exists(MEASURE) else []
     cpu = sum(float(r[0]) for r in rows)
     rss = max([int(r[1]) for r in rows] or [0]) / 1024.0
@@ -114,9 +120,6 @@ def edit(path, subs):
             raise RuntimeError("tradeoff: pattern %r not found in %s" % (a, path))
         s = re.sub(a, b, s)
     open(path, "w").write(s)
-
-
-SEGMENT_BYTES = {}
 
 
 def idem_run(case):
@@ -370,7 +373,18 @@ def model_only():
 
 
 # ---------------------------------------------------------------- running and reporting
-RESULTS_SEEN = {}     # (scene, settings) -> (tag, result, cpu, rss): a setting shared by two knobs runs once
+# (scene, settings) -> (tag, result, cpu, rss): a setting shared by two knobs runs once, and a
+# run.sh started again with the same TRADE_WORKDIR reuses the runs that finished (cache.json)
+CACHE = os.path.join(WORK, "cache.json")
+RESULTS_SEEN = json.load(open(CACHE)) if os.path.exists(CACHE) else {}
+if RESULTS_SEEN:
+    print("reusing %d finished runs of %s" % (len(RESULTS_SEEN), CACHE), flush=True)
+
+
+def save_cache():
+    with open(CACHE + ".tmp", "w") as f:
+        json.dump(RESULTS_SEEN, f)
+    os.replace(CACHE + ".tmp", CACHE)
 
 
 def run_knob(k):
@@ -379,18 +393,22 @@ def run_knob(k):
         for scene in k["scenes"]:
             tag = re.sub(r"[^A-Za-z0-9]+", "_", "%s_%s_%s" % (k["name"], scene.__name__[6:], label))
             t0 = time.time()
-            key = (scene.__name__, tuple(sorted((a, str(b)) for a, b in par.items())))
+            key = repr((scene.__name__, sorted((a, str(b)) for a, b in par.items()), NP_PACK))
             if key in RESULTS_SEEN:
                 tag, res, cpu, rss = RESULTS_SEEN[key]
             else:
-                res, cpu, rss = measured(scene, tag, **dict(par))
+                try:
+                    res, cpu, rss = measured(scene, tag, **dict(par))
+                except Exception as e:   # a run that broke its analysis (e.g. every grain lost)
+                    res, cpu, rss = dict(failed="the run's output could not be analysed (%s: %s)" % (type(e).__name__, e)), math.nan, math.nan
                 RESULTS_SEEN[key] = (tag, res, cpu, rss)
+                save_cache()
             ok = res is not None and "failed" not in res
             row = dict(knob=k["name"], setting=label, scene=scene.__name__[6:], ok=ok, cpu_s=cpu, peak_rss_MB=rss)
             if not ok:
                 row["info"] = res["failed"] if res else "the run failed (see its screen/log in %s)" % WORK
-            if os.path.join(WORK, tag) in SEGMENT_BYTES:
-                row["segment_bytes"] = SEGMENT_BYTES[os.path.join(WORK, tag)]
+            if res and "segment_bytes" in res:
+                row["segment_bytes"] = res["segment_bytes"]
             if ok:
                 row["cost"] = cpu / (res["sim_time"] * res["particles"])
                 row["particles"] = res["particles"]

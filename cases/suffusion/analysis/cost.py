@@ -86,14 +86,30 @@ def shape_cost(d):
     ex = [float(x) for x in re.findall(r"ExecutionTime = (\S+) s", cfdlog)]
     cl = [float(x) for x in re.findall(r"ClockTime = (\S+) s", cfdlog)]
     cfd_steps = len(re.findall(r"^Time = ", cfdlog, re.M))
+    m = re.search(r"^nProcs *: *(\d+)", cfdlog, re.M)
+    cfd_procs = int(m.group(1)) if m else 1
     m = re.search(r"nCells: (\d+)", open(os.path.join(d, "cfd/log.blockMesh"), errors="replace").read())
     cells = int(m.group(1)) if m else 0
     nfine_end = int(ts[-1]["present"])
     ec = exchange_cost(ncoarse + nfine_end)
     return dict(walls=walls, s1=s1, s2=s2, s3=s3, ps12=(s1["steps"] + s2["steps"]) * ncoarse, ps3=ps3,
-                ncoarse=ncoarse, nfines=nfine_end, cfd_cpu=ex[-1] if ex else math.nan,
+                ncoarse=ncoarse, nfines=nfine_end, cfd_cpu=ex[-1] if ex else math.nan, cfd_procs=cfd_procs,
                 cfd_clock=cl[-1] if cl else math.nan, cfd_steps=cfd_steps, cells=cells,
                 exchange_s=(ec * cfd_steps) if ec is not None else math.nan)
+
+
+# Costs in core-seconds. The DEM side waits while the fluid side computes (they alternate), so
+# its own work is the loop time less about one CFD rank's CPU time, on each of its ranks.
+def dem3_rate(c):
+    return c["s3"]["procs"] * (c["s3"]["loop"] - c["cfd_cpu"]) / c["ps3"]
+
+
+def dem12_rate(c):
+    return c["s1"]["procs"] * (c["s1"]["loop"] + c["s2"]["loop"]) / c["ps12"]
+
+
+def cfd_rate(c):
+    return c["cfd_procs"] * c["cfd_cpu"] / (c["cells"] * c["cfd_steps"])
 
 
 # the paper's scene (Table 3, sect. 3.2; cases/suffusion/run.sh `paper`): grains, steps, cells
@@ -106,7 +122,11 @@ def main():
     shapes = [a for a in sys.argv[sys.argv.index("--shapes") + 1:] if not a.startswith("--")] if "--shapes" in sys.argv else \
         [s for s in ("sphere", "polyhedron") if os.path.isdir(os.path.join(out, s))]
     os.makedirs(os.path.join(out, "analysis"), exist_ok=True)
-    rows, md = [], ["# Cost of the suffusion run (cases/suffusion/analysis/cost.py)", ""]
+    load = open("/proc/loadavg").read().split()[:3]
+    rows, md = [], ["# Cost of the suffusion run (cases/suffusion/analysis/cost.py)", "",
+                    "Machine: %s, %d cores; load average at the time of this report %s (wall times of a loaded"
+                    % (os.uname().nodename, os.cpu_count(), " ".join(load)),
+                    "machine overstate the costs below).", ""]
     md += ["| | " + " | ".join(shapes) + " |", "|---|" + "---|" * len(shapes)]
     C = {s: shape_cost(os.path.join(out, s)) for s in shapes}
 
@@ -116,7 +136,7 @@ def main():
     line("coarse grains / fines at the end", lambda c: "%d / %d" % (c["ncoarse"], c["nfines"]))
     line("wall time stage 1 / 2 / 3 [s]", lambda c: "%.0f / %.0f / %.0f" % (c["walls"][1], c["walls"][2], c["walls"][3]))
     line("DEM steps stage 1+2 / stage 3", lambda c: "%d / %d" % (c["s1"]["steps"] + c["s2"]["steps"], c["s3"]["steps"]))
-    line("DEM ranks (stage 3)", lambda c: "%d" % c["s3"]["procs"])
+    line("DEM ranks (stage 3), CFD ranks", lambda c: "%d, %d" % (c["s3"]["procs"], c["cfd_procs"]))
     line("CFD steps, cells", lambda c: "%d, %d" % (c["cfd_steps"], c["cells"]))
     for key, what in (("Pair", "contact detection (narrow phase) + contact forces (Pair)"),
                       ("Neigh", "contact detection, broad phase (Neigh)"), ("Comm", "MPI communication (Comm)"),
@@ -125,10 +145,10 @@ def main():
              lambda c, k=key: "%.1f (%.0f %%)" % (c["s3"][k], 100 * c["s3"][k] / c["s3"]["loop"]) if c["s3"]["loop"] else "?")
     line("fluid solve: idemFoam CPU (ExecutionTime) [s]", lambda c: "%.1f" % c["cfd_cpu"])
     line("exchange: CFD steps x one measured exchange [s]", lambda c: "%.3f" % c["exchange_s"])
-    line("DEM cost stage 3 [s per particle-step] (loop time less the fluid's CPU)",
-         lambda c: "%.3g" % ((c["s3"]["loop"] - c["cfd_cpu"]) / c["ps3"]))
-    line("DEM cost stages 1-2 [s per particle-step]", lambda c: "%.3g" % ((c["s1"]["loop"] + c["s2"]["loop"]) / c["ps12"]))
-    line("CFD cost [s per cell-step]", lambda c: "%.3g" % (c["cfd_cpu"] / (c["cells"] * c["cfd_steps"])))
+    line("DEM cost stage 3 [core-s per particle-step] (ranks x (loop time less the wait for the fluid))",
+         lambda c: "%.3g" % dem3_rate(c))
+    line("DEM cost stages 1-2 [core-s per particle-step]", lambda c: "%.3g" % dem12_rate(c))
+    line("CFD cost [core-s per cell-step]", lambda c: "%.3g" % cfd_rate(c))
     # paper scale: fines in proportion to the coarse mass, as many per coarse grain as here x
     # (paper fines fraction 0.05 / this run's)
     ff = None
@@ -155,11 +175,10 @@ def main():
         t0, t1 = PAPER["t_in"]
         mean_f = nf * (0.5 * (t1 - t0) + (PAPER["t_end"] - t1)) / PAPER["t_end"]
         steps3 = PAPER["t_end"] / PAPER["dt"]
-        c3 = (c["s3"]["loop"] - c["cfd_cpu"]) / c["ps3"]          # frozen skeleton + fines
-        c12 = (c["s1"]["loop"] + c["s2"]["loop"]) / c["ps12"]     # moving, loaded skeleton
+        c3, c12 = dem3_rate(c), dem12_rate(c)    # frozen skeleton + fines; moving, loaded skeleton
         dem3 = (c12 * PAPER["ncoarse"] + c3 * mean_f) * steps3
         dem12 = c12 * PAPER["t_stage12"] / PAPER["dt"] * PAPER["ncoarse"]
-        cfd = c["cfd_cpu"] / (c["cells"] * c["cfd_steps"]) * PAPER["cells"] * PAPER["t_end"] / PAPER["cfd_dt"]
+        cfd = cfd_rate(c) * PAPER["cells"] * PAPER["t_end"] / PAPER["cfd_dt"]
         est[s] = dict(nf=nf, dem3=dem3, dem12=dem12, cfd=cfd)
     for name, f in (("fines", lambda e: "%.0f" % e["nf"]),
                     ("DEM stages 1-2 [core-hours]", lambda e: "%.1f" % (e["dem12"] / 3600)),
