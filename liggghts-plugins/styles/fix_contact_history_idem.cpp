@@ -53,28 +53,21 @@ FixContactHistoryIdem::~FixContactHistoryIdem() {
 
 void FixContactHistoryIdem::grow_arrays(int nmax) {
   memory->grow(npartner_, nmax, "contacthistory/idem:npartner");
+  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
+  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
+  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
+               "contacthistory/idem:values");
   for (int i = nmax_; i < nmax; ++i) npartner_[i] = 0;
   nmax_ = nmax;
-  ++generation_;
-}
-
-void FixContactHistoryIdem::growRows(int rows) {
-  // geometric growth: atoms arrive one by one (insertion, exchange)
-  rows = std::min(nmax_, std::max({rows, rows_ + rows_ / 2, 64}));
-  memory->grow(partner_, static_cast<bigint>(rows) * capacity_, "contacthistory/idem:partner");
-  memory->grow(stamp_, static_cast<bigint>(rows) * capacity_, "contacthistory/idem:stamp");
-  memory->grow(values_, static_cast<bigint>(rows) * capacity_ * historySize_,
-               "contacthistory/idem:values");
-  rows_ = rows;
   ++generation_;
 }
 
 void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
   // Re-lay out the per-atom blocks with the larger stride (rare: the pack got denser).
   const int oldCapacity = capacity_;
-  std::vector<tagint> p(partner_, partner_ + static_cast<size_t>(rows_) * oldCapacity);
-  std::vector<int> s(stamp_, stamp_ + static_cast<size_t>(rows_) * oldCapacity);
-  std::vector<double> v(values_, values_ + static_cast<size_t>(rows_) * oldCapacity * historySize_);
+  std::vector<tagint> p(partner_, partner_ + static_cast<size_t>(nmax_) * oldCapacity);
+  std::vector<int> s(stamp_, stamp_ + static_cast<size_t>(nmax_) * oldCapacity);
+  std::vector<double> v(values_, values_ + static_cast<size_t>(nmax_) * oldCapacity * historySize_);
   capacity_ = newCapacity;
   memory->destroy(partner_);
   memory->destroy(stamp_);
@@ -82,12 +75,12 @@ void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
   partner_ = nullptr;
   stamp_ = nullptr;
   values_ = nullptr;
-  const int rows = rows_;
-  memory->grow(partner_, static_cast<bigint>(rows) * capacity_, "contacthistory/idem:partner");
-  memory->grow(stamp_, static_cast<bigint>(rows) * capacity_, "contacthistory/idem:stamp");
-  memory->grow(values_, static_cast<bigint>(rows) * capacity_ * historySize_,
+  const int nmax = nmax_;
+  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
+  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
+  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
                "contacthistory/idem:values");
-  for (int i = 0; i < rows; ++i)
+  for (int i = 0; i < nmax; ++i)
     for (int k = 0; k < npartner_[i]; ++k) {
       partner_[i * capacity_ + k] = p[i * oldCapacity + k];
       stamp_[i * capacity_ + k] = s[i * oldCapacity + k];
@@ -107,7 +100,6 @@ long FixContactHistoryIdem::recordIndex(int i, tagint partner, bool create) {
       return first + k;
     }
   if (!create) return -1;
-  ensureRows(i + 1);
   if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
   const long index = static_cast<long>(i) * capacity_ + npartner_[i]++;
   partner_[index] = partner;
@@ -157,8 +149,6 @@ void FixContactHistoryIdem::dropStale() {
 void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
   ++generation_;
   npartner_[j] = npartner_[i];
-  if (npartner_[i] == 0) return;
-  ensureRows(j + 1);
   std::copy_n(&partner_[static_cast<size_t>(i) * capacity_], npartner_[i],
               &partner_[static_cast<size_t>(j) * capacity_]);
   std::copy_n(&stamp_[static_cast<size_t>(i) * capacity_], npartner_[i],
@@ -189,7 +179,6 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
   ++generation_;
   while (n > capacity_) growPartnerCapacity(2 * capacity_);
   npartner_[nlocal] = n;
-  if (n > 0) ensureRows(nlocal + 1);
   for (int k = 0; k < n; ++k) {
     partner_[static_cast<size_t>(nlocal) * capacity_ + k] = static_cast<tagint>(ubuf(buf[m++]).i);
     stamp_[static_cast<size_t>(nlocal) * capacity_ + k] = sweep_;
@@ -229,6 +218,6 @@ void FixContactHistoryIdem::unpack_restart(int nlocal, int nth) {
 }
 
 double FixContactHistoryIdem::memory_usage() {
-  return static_cast<double>(nmax_) * sizeof(int) +
-         static_cast<double>(rows_) * capacity_ * (sizeof(tagint) + sizeof(int) + historySize_ * sizeof(double));
+  return static_cast<double>(nmax_) *
+         (sizeof(int) + capacity_ * (sizeof(tagint) + sizeof(int) + historySize_ * sizeof(double)));
 }

@@ -63,7 +63,6 @@ class FixContactHistoryIdem : public Fix {
   unsigned generation() const { return generation_; }
   /// Makes room for one more record of atom i, so that the next find(i, ., true) moves nothing.
   void reserveOne(int i) {
-    ensureRows(i + 1);
     if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
   }
   /// Erases the records of local atoms that find() did not visit since beginSweep().
@@ -71,12 +70,6 @@ class FixContactHistoryIdem : public Fix {
 
  private:
   void growPartnerCapacity(int newCapacity);
-  /// Record blocks exist for atoms [0, rows_) only: LIGGGHTS's atom->nmax starts at its growth
-  /// chunk (16384 atoms), so blocks for all of nmax would cost megabytes in a small scene.
-  void ensureRows(int rows) {
-    if (rows > rows_) growRows(rows);
-  }
-  void growRows(int rows);
   /// Erases the records for which keep(record index) is false, atom by atom, in place.
   template <class Keep>
   void compact(Keep keep);
@@ -84,13 +77,12 @@ class FixContactHistoryIdem : public Fix {
   int historySize_ = 0;
   int capacity_ = 0;  // records per atom
   int nmax_ = 0;
-  int rows_ = 0;      // atoms with a block of capacity_ records (<= nmax_ needed, grown on use)
   int sweep_ = 0;
   unsigned generation_ = 0;
   int* npartner_ = nullptr;
-  tagint* partner_ = nullptr;  // [rows_ * capacity_]
+  tagint* partner_ = nullptr;  // [nmax_ * capacity_]
   int* stamp_ = nullptr;       // sweep that last visited the record
-  double* values_ = nullptr;   // [rows_ * capacity_ * historySize_]
+  double* values_ = nullptr;   // [nmax_ * capacity_ * historySize_]
 };
 
 }  // namespace LAMMPS_NS
