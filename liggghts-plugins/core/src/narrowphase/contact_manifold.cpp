@@ -191,10 +191,17 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
       c /= static_cast<double>(near.size());
     }
   }
-  // Phase 4: to the mid-plane of the overlap, like the sphere contact point
+  out.area = area;
+  // A vertex against a face: the force acts on the witness line through the vertex, the
+  // gradient of the depth s_n = h_j(n) + h_i(-n) with respect to both poses (the support
+  // points move the depth, envelope theorem), so that the Hertz force derives from
+  // U = 2/5 K s_n^{5/2} (eqs. 5-6) and an elastic collision keeps its energy. The centroid
+  // of the section would act up to a fifth of the grain off that line (measured: -12 % / +2.7 %
+  // of the energy in one elastic collision, validation/stability finding 1).
+  if (fi.kind == Feature::Vertex || fj.kind == Feature::Vertex) return out;
+  // Phase 4 (edge-face, face-face): to the mid-plane of the overlap, like the sphere contact point
   const double midHeight = normal.dot(middle);
   out.point = c + (midHeight - normal.dot(c)) * normal;
-  out.area = area;
   return out;
 }
 

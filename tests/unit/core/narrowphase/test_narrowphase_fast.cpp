@@ -300,5 +300,60 @@ TEST(NarrowPhaseFast, WarmStartCacheGivesTheSameAnswer) {
   }
 }
 
+TEST(NarrowPhaseFast, VertexAndEdgeContactsActOnTheGradientOfTheDepth) {
+  // The Hertz force F = K s_n^{3/2} n at the contact point p is -grad U of U = 2/5 K s_n^{5/2}
+  // only if ds_n/dx_i = -n, ds_n/dx_j = n, ds_n/dtheta_i = n x (p - x_i) and
+  // ds_n/dtheta_j = (p - x_j) x n (envelope theorem on s_n = h_j(n) + h_i(-n)). Checked by
+  // central differences on random grains for every contact with a vertex or two crossing edges
+  // (edge-face and face-face keep the clipped centroid: the depth has a kink there).
+  // The section centroid of the first version sat up to 0.2 L off that line (elastic
+  // collisions gained or lost up to 12 % of their energy, validation/stability finding 1).
+  std::mt19937_64 rng(45);
+  const shape::ConvexPolyhedron shapes[] = {shape::randomSpheroidPolyhedron(25, 0.2, 5),
+                                            shape::randomSpheroidPolyhedron(25, 1.0, 6),
+                                            shape::randomSpheroidPolyhedron(8, 2.0, 7)};
+  const double h = 1e-6;
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const shape::ConvexPolyhedron& a = shapes[trial % 3];
+    const shape::ConvexPolyhedron& b = shapes[(trial / 3) % 3];
+    const Quat qi = randomRotation(rng), qj = randomRotation(rng);
+    const Vec3 u = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
+    auto at = [&](double d) { return Body{&a, {d * u, qi}}; };
+    const Body j{&b, {Vec3::Zero(), qj}};
+    double lo = 0.0, hi = a.boundingRadius() + b.boundingRadius();  // touching distance
+    for (int it = 0; it < 60; ++it)
+      ((fast(at(0.5 * (lo + hi)), j).status == ContactStatus::Separated) ? hi : lo) = 0.5 * (lo + hi);
+    const Body i = at(lo - uniform(rng, 1e-4, 2e-2));
+    const ContactResult r = fast(i, j);
+    ASSERT_EQ(r.status, ContactStatus::Colliding) << trial;
+    if (r.type == ContactType::EdgeFace || r.type == ContactType::FaceFace) continue;
+    ++checked;
+    const Vec3 ri = r.contactPoint - i.pose.position, rj = r.contactPoint - j.pose.position;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = Vec3::Unit(k);
+      auto moved = [&](const Body& body, double sign, bool rotate) {
+        Body m = body;
+        if (rotate)
+          m.pose.orientation = (Quat(Eigen::AngleAxisd(sign * h, e)) * body.pose.orientation).normalized();
+        else
+          m.pose.position += sign * h * e;
+        return m;
+      };
+      auto slope = [&](bool moveI, bool rotate) {
+        const Body ip = moveI ? moved(i, 1, rotate) : i, im = moveI ? moved(i, -1, rotate) : i;
+        const Body jp = moveI ? j : moved(j, 1, rotate), jm = moveI ? j : moved(j, -1, rotate);
+        return (fast(ip, jp).overlap - fast(im, jm).overlap) / (2.0 * h);
+      };
+      const double tol = 1e-7;
+      EXPECT_NEAR(slope(true, false), -r.normal[k], tol) << trial;
+      EXPECT_NEAR(slope(false, false), r.normal[k], tol) << trial;
+      EXPECT_NEAR(slope(true, true), r.normal.cross(ri)[k], tol) << trial << " " << static_cast<int>(r.type);
+      EXPECT_NEAR(slope(false, true), rj.cross(r.normal)[k], tol) << trial << " " << static_cast<int>(r.type);
+    }
+  }
+  EXPECT_GT(checked, 200);
+}
+
 }  // namespace
 }  // namespace idem::narrowphase

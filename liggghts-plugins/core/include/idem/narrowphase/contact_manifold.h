@@ -14,24 +14,32 @@
 // edge-edge / edge-face as soon as the bodies overlap. The EXACT method classifies along its
 // own (area-weighted) normal and behaves likewise.
 //
-// Contact point (FAST method). When at least one feature is a face (vertex-face, edge-face,
-// face-face), the body whose face normal is best aligned with the contact normal gives the
-// REFERENCE face. The other (INCIDENT) body is cut by the reference plane: its cross-section
-// (the polygon where its edges cross that plane) is the face of the penetrating part that
-// lies on the reference plane; it is clipped against the side planes of the reference face,
-// which contain the contact normal (Sutherland & Hodgman, "Reentrant polygon clipping",
-// CACM 17(1) 1974: i.e. clipping in the contact plane). The contact point is the area
-// centroid of that clipped overlap polygon, moved along the normal to the mid-plane of the
-// overlap. For parallel faces this is the centroid of the overlap polygon of the two faces;
-// for an edge on a face, the middle of the clipped edge; it moves continuously as the bodies
-// tilt (no chatter between corners). Box2D / Bullet / Jolt clip the incident FACE instead
-// and keep several points; we keep one point (the law is a single-point Hertz law) and cut
-// the incident BODY, so that an edge or vertex sinking into a face gives a section centred
-// on it rather than biased towards one of its adjacent faces. A section without area
-// (touching, s_n ~ 0) falls back to the mean of the incident vertices within s_n of the
-// reference plane.
-// Vertex-vertex, vertex-edge and edge-edge contacts use the midpoint of the witness points
-// (for edge-edge these are the closest points of the two edges).
+// Contact point (FAST method). A contact with a vertex feature (vertex-face, and the
+// vertex-vertex / vertex-edge of touching) and edge-edge use the midpoint of the witness
+// points: the force then acts on the line through the support points, the gradient of
+// s_n = h_j(n) + h_i(-n) with respect to both poses, so that the Hertz force (eqs. 5-6) is
+// -grad of U = 2/5 K s_n^{5/2} and an elastic collision keeps its energy (unit test
+// NarrowPhaseFast.VertexAndEdgeContactsActOnTheGradientOfTheDepth). The section centroid
+// below was first used for vertex-face too: it sat up to 0.2 L off that line and one elastic
+// collision gained or lost up to 12 % of its energy (validation/stability, finding 1).
+// Edge-face and face-face (features within `featureAngle`, where s_n has a kink and the
+// gradient jumps between corners): the body whose face normal is best aligned with the contact
+// normal gives the REFERENCE face. The other (INCIDENT) body is cut by the reference plane:
+// its cross-section (the polygon where its edges cross that plane) is the face of the
+// penetrating part that lies on the reference plane; it is clipped against the side planes of
+// the reference face, which contain the contact normal (Sutherland & Hodgman, "Reentrant
+// polygon clipping", CACM 17(1) 1974: i.e. clipping in the contact plane). The contact point
+// is the area centroid of that clipped overlap polygon, moved along the normal to the
+// mid-plane of the overlap. For parallel faces this is the centroid of the overlap polygon of
+// the two faces; for an edge on a face, the middle of the clipped edge; it moves continuously
+// as the bodies tilt within the feature angle (no chatter between corners). Box2D / Bullet /
+// Jolt clip the incident FACE instead and keep several points; we keep one point (the law is
+// a single-point Hertz law) and cut the incident BODY, so that an edge sinking into a face
+// gives a section centred on it rather than biased towards one of its adjacent faces. A
+// section without area (touching, s_n ~ 0) falls back to the mean of the incident vertices
+// within s_n of the reference plane. The clipped area is returned for vertex-face contacts
+// too (`contactArea`). Witness points: for edge-edge the closest points of the two edges, for
+// vertex-face the vertex and its projection on the face.
 #pragma once
 
 #include <vector>
