@@ -50,7 +50,10 @@ def measured(fn, *a, **k):
     if os.path.exists(MEASURE):
         os.remove(MEASURE)
     SEGMENT_BYTES.clear()
-    out = fn(*a, **k)
+    try:
+        out = fn(*a, **k)
+    except Exception as e:   # a run that broke its analysis: a failed row with the reason
+        out = dict(failed="the run's output could not be analysed (%s: %s)" % (type(e).__name__, e))
     if SEGMENT_BYTES and isinstance(out, dict):
         out["segment_bytes"] = max(SEGMENT_BYTES.values())
     rows = [l.split() for l in open(MEASURE)] if os.path.exists(MEASURE) else []
@@ -84,7 +87,13 @@ def scene_pack(tag, kind="polyhedron", nc=25, ar=1.0, **var):
     """Pour NP_PACK grains (L = 5 mm) into the paper's 50 mm cylinder, settle under gravity.
     Error measure: porosity of the central sub-volume (Monte-Carlo on the true shapes)."""
     var.setdefault("DT", 2.0e-5)
-    p = vp.pack(tag, kind, nc, ar, NP_PACK, 0.025, L_GRAIN, TSETTLE, **var)
+    final = os.path.join(WORK, "dem", tag + ".final")
+    try:
+        p = vp.pack(tag, kind, nc, ar, NP_PACK, 0.025, L_GRAIN, TSETTLE, **var)
+    except ValueError:
+        if os.path.exists(final) and "ITEM: NUMBER OF ATOMS\n0\n" in open(final).read():
+            return dict(failed="unstable: every grain lost")
+        raise
     if p is None:
         return None
     # stability criteria: every grain still in the cylinder, and the packing at rest (a settled
@@ -271,9 +280,11 @@ def knobs():
     K.append(dict(name="shape_resolution", title="shape resolution (corners; AR 1 quasi-spheres)",
                   ref="100 corners", settings=[("sphere", dict(kind="sphere"))] +
                   [("%d corners" % n, dict(nc=n)) for n in ncs], scenes=[scene_pack, scene_impact]))
+    # (grain-grain contacts only: fix wall/polyhedron has its own narrow phase, so the impact
+    # scene gives the same numbers with either keyword)
     K.append(dict(name="narrow_phase", title="narrow phase (detection fast: GJK/EPA + clipped manifold; exact: overlap volume)",
                   ref="exact", settings=[("fast", dict(DET="fast")), ("exact", dict(DET="exact"))],
-                  scenes=[scene_pack, scene_impact]))
+                  scenes=[scene_pack]))
     skins = [0.25, 1.0, 4.0] if QUICK else [0.25, 0.5, 1.0, 2.0, 4.0]
     K.append(dict(name="skin", title="neighbour skin (the paper's predetermined distance) [mm]",
                   ref="1 mm", settings=[("%g mm" % s, dict(SKIN=s * 1e-3)) for s in skins], scenes=[scene_pack]))
@@ -397,10 +408,7 @@ def run_knob(k):
             if key in RESULTS_SEEN:
                 tag, res, cpu, rss = RESULTS_SEEN[key]
             else:
-                try:
-                    res, cpu, rss = measured(scene, tag, **dict(par))
-                except Exception as e:   # a run that broke its analysis (e.g. every grain lost)
-                    res, cpu, rss = dict(failed="the run's output could not be analysed (%s: %s)" % (type(e).__name__, e)), math.nan, math.nan
+                res, cpu, rss = measured(scene, tag, **dict(par))
                 RESULTS_SEEN[key] = (tag, res, cpu, rss)
                 save_cache()
             ok = res is not None and "failed" not in res
