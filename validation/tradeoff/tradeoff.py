@@ -41,6 +41,7 @@ STAMP = open(os.path.join(RES, "stamp.txt")).read().strip()
 
 
 SEGMENT_BYTES = {}   # coupled case -> largest size of its exchange segment seen (idem_run)
+FAILURES = {}        # coupled case -> why idem-run failed (its FAILED line)
 
 
 def measured(fn, *a, **k):
@@ -148,7 +149,10 @@ def idem_run(case):
             time.sleep(0.05)
     SEGMENT_BYTES[case] = size
     if proc.returncode != 0:
-        print("coupled run %s failed:\n%s" % (case, "".join(open(case + ".log").readlines()[-8:])))
+        log = open(case + ".log", errors="replace").read()
+        why = [l for l in log.splitlines() if "FAILED" in l or "exception" in l.lower()]
+        FAILURES[case] = " / ".join(why[-2:])[:300] or "idem-run exit %d" % proc.returncode
+        print("coupled run %s failed: %s" % (case, FAILURES[case]))
     return proc.returncode == 0
 
 
@@ -414,7 +418,8 @@ def run_knob(k):
             ok = res is not None and "failed" not in res
             row = dict(knob=k["name"], setting=label, scene=scene.__name__[6:], ok=ok, cpu_s=cpu, peak_rss_MB=rss)
             if not ok:
-                row["info"] = res["failed"] if res else "the run failed (see its screen/log in %s)" % WORK
+                why = res["failed"] if res else FAILURES.get(os.path.join(WORK, tag), "the run failed (see its screen/log in %s)" % WORK)
+                row["info"] = " / ".join(l.strip() for l in why.splitlines() if l.strip())[:300]
             if res and "segment_bytes" in res:
                 row["segment_bytes"] = res["segment_bytes"]
             if ok:
@@ -433,7 +438,8 @@ def run_knob(k):
         ref = next((q for q in rows if q["setting"] == k["ref"] and q["scene"] == r["scene"]), None)
         for m in METRICS.get(r["scene"], []):
             if r.get("ok") and ref and ref.get("ok") and m in r:
-                r[m + "_err"] = abs(r[m] - ref[m]) / abs(ref[m])
+                # relative; against a reference of 0 (e.g. no fine out of the bottom) absolute
+                r[m + "_err"] = abs(r[m] - ref[m]) / abs(ref[m]) if ref[m] != 0 else abs(r[m])
                 if m + "_theory" in r:
                     r[m + "_err_theory"] = abs(r[m] - r[m + "_theory"]) / abs(r[m + "_theory"])
     return rows
@@ -477,8 +483,10 @@ def write_knob(k, rows):
 def summary(all_rows, K, noise, model_rows=None):
     md = ["# Trade study: cost against accuracy per knob", "", "```", STAMP, "```", "",
           "Cost = CPU seconds of all processes of a run / (simulated seconds x particles); error = relative",
-          "difference of the error measure from the knob's reference setting (**bold**). Cheapest setting",
-          "that keeps the error within 1 %, 5 %, 10 %: measured in this run. `–` = none.", ""]
+          "difference of the error measure from the knob's reference setting (**bold**; absolute where the",
+          "reference is 0). Cheapest setting",
+          "that keeps the error within 1 %, 5 %, 10 %: measured in this run. `–` = none. The `impact` scene",
+          "runs 0.02 s of 12 grains: its cost is mostly start-up (read the `pack` costs for the DEM knobs).", ""]
     if noise:
         md += ["Noise floor of the packing porosity (same setting, insertion seeds %s): relative spread %.2f %%;"
                % (", ".join(str(s) for s in noise["seeds"]), 100 * noise["spread"]),
@@ -510,6 +518,9 @@ def summary(all_rows, K, noise, model_rows=None):
             for m in ms:
                 best = []
                 for tol in (0.01, 0.05, 0.10):
+                    if s == "pack" and noise and tol < noise["spread"]:
+                        best.append("%g %%: not resolvable (noise floor %.1f %%)" % (100 * tol, 100 * noise["spread"]))
+                        continue
                     ok = [r for r in sr if r.get("ok") and m + "_err" in r and r[m + "_err"] <= tol]
                     b = min(ok, key=lambda r: r["cost"]) if ok else None
                     best.append("%g %%: %s" % (100 * tol, ("%s (%.3g)" % (b["setting"], b["cost"])) if b else "–"))
@@ -544,7 +555,11 @@ def main():
         seeds = [32452843, 49979687, 67867979]
         por = []
         for s in seeds:
-            r, _, _ = measured(scene_pack, "noise_seed%d" % s, SEED=s)
+            key = repr(("noise", s, NP_PACK))
+            if key not in RESULTS_SEEN:
+                RESULTS_SEEN[key] = ("noise_seed%d" % s,) + measured(scene_pack, "noise_seed%d" % s, SEED=s)
+                save_cache()
+            r = RESULTS_SEEN[key][1]
             if r:
                 por.append(r["metrics"]["porosity"])
         if len(por) > 1:
