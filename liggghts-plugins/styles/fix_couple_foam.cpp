@@ -152,7 +152,10 @@ void FixCoupleFoam::init() {
   if (!fieldsGiven_) {
     fields_ = ex::FieldSet{ex::Field::Position, ex::Field::Velocity, ex::Field::Volume,
                            ex::Field::EquivalentDiameter, ex::Field::FluidForce};
-    if (shapes_) fields_ = fields_.with(ex::Field::Orientation).with(ex::Field::ShapeId);
+    // orientation and template only for the projected area A' (eq. 17), whose input is the
+    // shapes file: a scene that does not ask for it does not transfer them
+    if (shapes_ && !shapesFile_.empty())
+      fields_ = fields_.with(ex::Field::Orientation).with(ex::Field::ShapeId);
     if (implicit_)
       fields_ = fields_.with(ex::Field::ExchangeCoefficient).with(ex::Field::FluidVelocity);
   }

@@ -226,8 +226,9 @@ def scene_water_entry(tag, area="projected", ar=1.5):
     shutil.rmtree(case, ignore_errors=True)
     subprocess.check_call(["bash", os.path.join(ROOT, "validation/coupling/water-entry/make_case.sh"), case, str(ar), "15485863"],
                           stdout=subprocess.DEVNULL)
-    if area != "projected":
+    if area != "projected":   # no projected area: no shapes file, so no orientation transferred
         edit(case + "/cfd/constant/couplingProperties", [(r"area +projected;", "area              sphere;")])
+        edit(case + "/dem/in.liggghts", [(r" shapes \.\./cfd/shapes\.idem", "")])
     if not idem_run(case):
         return None
     a = []
