@@ -39,7 +39,7 @@ SRC = os.path.abspath(os.path.join(HERE, "..", ".."))
 EXE = os.environ.get("LIGGGHTS_IDEM", shutil.which("liggghts-idem") or "liggghts-idem")
 NU, RHO = 0.3, 2650.0
 TOL_ENERGY = 1e-2        # elastic scenes: max E(t)/E0 - 1 (and 1 - E_end/E0 for "inaccurate")
-TOL_ENERGY_MULTI = 1.0   # 27 grains, fine:coarse: the grain-grain model itself drifts (README)
+TOL_ENERGY_MULTI = 1.0   # 27 grains, fine:coarse: set when the grain-grain model drifted by +30 % (finding 1, fixed; README)
 TOL_ENERGY_DISS = 1e-9   # dissipative scenes (in.load): as tests/integration/fines_time_step
 TOL_TUNNEL = 2.0         # depth limit = TOL_TUNNEL x energy bound on a Hertz overlap
 PRIMES = [15485863, 32452843, 49979687, 67867967, 86028121, 104395301, 122949823, 141650939]
@@ -245,9 +245,9 @@ _ref_cache = {}
 
 def run_pair(work, name, *, corners=25, ar=1.0, frac=0.1, E=1e7, speed=1.0, L=2e-3, seed=PRIMES[1], fref=0.01):
     """Two grains of one shape colliding nearly head-on (relative speed `speed`, no spin): a
-    single elastic collision, deterministic. Grain-grain contacts of polyhedron/hertz/mindlin do
-    not conserve energy by themselves (the model, not the time step: see README), so the energy
-    criterion compares with the same collision at fref T_R:
+    single elastic collision, deterministic. The energy criterion compares with the same collision
+    at fref T_R, which isolates the time step's share (before the fix of finding 1 the contact
+    model itself moved the energy, README):
         energy_growth_vs_ref = (E_end(frac) - E_end(fref)) / E0  > TOL_ENERGY: unstable."""
     os.makedirs(work, exist_ok=True)
     spec = shape_spec(corners, ar)

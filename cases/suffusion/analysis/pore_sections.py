@@ -354,14 +354,19 @@ def print_summary(summary, adir):
         print("pore sections: %s/pore_sections.csv, pore_sections_summary.csv, pore_sections.png, section_volume_check.csv" % adir)
 
 
+def add_arguments(ap):
+    """The pore-section options, for this module's command line and suffusion_analysis.py's."""
+    ap.add_argument("--sections", type=int, default=8, help="pore sections: evenly spaced over the skeleton (8)")
+    ap.add_argument("--heights", type=float, nargs="+", default=None, help="pore sections at these heights [m] (instead of --sections)")
+    ap.add_argument("--pixel", type=float, default=6e-4, help="pore sections: pixel [m], the smallest fine (6e-4)")
+    ap.add_argument("--min-pixels", type=int, default=2, help="pore sections: smallest pore kept [pixels] (2)")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
     ap.add_argument("--shapes", nargs="+", default=["sphere", "polyhedron"])
-    ap.add_argument("--sections", type=int, default=8, help="evenly spaced sections over the skeleton (8)")
-    ap.add_argument("--heights", type=float, nargs="+", default=None, help="section heights [m] (instead of --sections)")
-    ap.add_argument("--pixel", type=float, default=6e-4, help="pixel size [m]: the smallest fine (6e-4)")
-    ap.add_argument("--min-pixels", type=int, default=2, help="smallest pore kept [pixels] (2)")
+    add_arguments(ap)
     a = ap.parse_args()
     shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
     adir = os.path.join(a.outdir, "analysis")

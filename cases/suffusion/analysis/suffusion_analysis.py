@@ -114,10 +114,7 @@ def main():
     ap.add_argument("--seepage", type=float, default=0.02, help="superficial velocity [m/s] (0.02)")
     ap.add_argument("--mu", type=float, default=1e-3, help="fluid viscosity [Pa s] (1e-3)")
     ap.add_argument("--rho", type=float, default=1000.0, help="fluid density [kg/m3] (1000)")
-    ap.add_argument("--sections", type=int, default=8, help="pore sections: evenly spaced over the skeleton (8)")
-    ap.add_argument("--heights", type=float, nargs="+", default=None, help="pore sections at these heights [m]")
-    ap.add_argument("--pixel", type=float, default=6e-4, help="pore sections: pixel [m], the smallest fine (6e-4)")
-    ap.add_argument("--min-pixels", type=int, default=2, help="pore sections: smallest pore kept [pixels] (2)")
+    pore_sections.add_arguments(ap)
     a = ap.parse_args()
 
     shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
