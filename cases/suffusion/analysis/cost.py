@@ -69,7 +69,8 @@ def shape_cost(d):
     walls = stage_walls(os.path.join(res, "timing.txt"))
     s1, s2, s3 = loops(os.path.join(d, "dem/log.stage1")), loops(os.path.join(d, "dem/log.stage2")), loops(os.path.join(d, "dem/log.liggghts"))
     if s1["steps"] == 0:   # SPLIT_POLY=0: the three stages in the one log of idem-run's DEM process
-        s3 = loops(os.path.join(d, "dem/log.liggghts"))
+        sys.exit("cost.py: %s has no dem/log.stage1: with SPLIT_POLY=0 the stages share one log and "
+                 "cannot be costed apart (run with SPLIT_POLY=1, the default)" % d)
     ts = [r for r in csv.DictReader(open(os.path.join(res, "fines_timeseries.csv"))) if None not in r.values()]
     # particle-steps of stage 3: present grains integrated over the series
     dt3 = None
