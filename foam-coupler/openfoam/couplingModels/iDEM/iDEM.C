@@ -101,7 +101,11 @@ Foam::idem::couplingModels::iDEM::iDEM
     finished_(false),
     exchanges_(0),
     lastDemTime_(0),
-    outsideWarned_(0)
+    outsideWarned_(0),
+    spreadReported_(0),
+    clampedReported_(0),
+    placementWarnings_(0),
+    explicitWarnings_(0)
 {
     if (buoyancy_)
     {
@@ -457,7 +461,9 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
 
     // 3. Void fraction (eqs. 1-2)
     volScalarField& n = fields_.voidfraction;
-    const scalar lost = voidFraction_->setVoidfraction(volumes_, first_, weights_, n);
+    const voidFractionModel::placement placed =
+        voidFraction_->setVoidfraction(volumes_, first_, weights_, n);
+    const scalar lost = placed.lost;
     if (exchanges_ == 1)
     {
         // The first DEM data are those of the start time: the particles were there at
@@ -494,6 +500,9 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
     fE = Zero;
 
     vector sumDrag(Zero), sumForce(Zero);
+    // explicit drag: the exchange coefficient per cell, sum w K / V_c (stability check below)
+    scalarField betaExplicit;
+    if (!implicit_) betaExplicit.setSize(mesh.nCells(), Zero);
     try
     {
         channel_->beginWrite(ex::StepStamp{runTime.timeIndex(), runTime.value()}, 0);
@@ -599,6 +608,7 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
             {
                 const label c = weights_[k].cell;
                 fE[c] -= (weights_[k].weight/V[c])*Fd;
+                betaExplicit[c] += weights_[k].weight*K/V[c];
             }
         }
     }
@@ -678,15 +688,65 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
     reduce(sumForce, sumOp<vector>());
     const scalar nMin = gMin(n.primitiveField());
 
+    // Explicit drag relaxes the fluid velocity by the factor 1 - dt Ksl/(rho n) per step; past
+    // 2 it grows without bound (a floating-point exception some steps later): say so first.
+    if (!implicit_ && explicitWarnings_ < 3)
+    {
+        const scalar rMax = gMax(dt*betaExplicit/(rho*n.primitiveField()));
+        if (rMax > 2)
+        {
+            ++explicitWarnings_;
+            WarningInFunction
+                << "iDEM at time " << runTime.timeName() << ": explicit drag is unstable:"
+                << " dt Ksl/(rho n) reaches " << rMax << " (> 2) in a cell"
+                << " (n there >= voidFractionModel 'minimum' " << voidFraction_->minimum()
+                << "). Use 'implicit yes' (iDEMCoeffs and fix couple/foam), a smaller"
+                << " deltaT or a larger 'minimum'." << endl;
+        }
+    }
+
     Info<< "iDEM: DEM step " << dem->step << ", " << particles << " particles";
     if (outsideAll) Info<< " (+" << outsideAll << " outside)";
     Info<< ", solid volume " << solidVolume << " of " << particleVolume
         << ", min n " << nMin << ", drag sum " << sumDrag
         << ", fluid source " << fluidSource << nl;
+    label spreadAll = placed.spreadCells, clampedAll = placed.clampedCells;
+    reduce(spreadAll, sumOp<label>());
+    reduce(clampedAll, sumOp<label>());
+    if
+    (
+        (spreadAll != spreadReported_ || clampedAll != clampedReported_)
+     && placementWarnings_ < 10
+    )
+    {
+        // told when it starts and whenever the counts change (at most 10 times; the unplaced
+        // volume of every step is in coupling.csv, column lostVolume)
+        ++placementWarnings_;
+        spreadReported_ = spreadAll;
+        clampedReported_ = clampedAll;
+        if (spreadAll > 0)
+        {
+            WarningInFunction
+                << "iDEM at time " << runTime.timeName() << ": " << spreadAll << " of "
+                << returnReduce(mesh.nCells(), sumOp<label>()) << " cells held more"
+                << " particle volume than (1 - minimum) of the cell (voidFractionModel"
+                << " 'minimum' " << voidFraction_->minimum() << "); "
+                << (voidFraction_->redistributionSweeps() > 0
+                    ? "the excess and those particles' force shares were moved to cells with"
+                      " room within 'redistributionSweeps' "
+                      + std::to_string(voidFraction_->redistributionSweeps())
+                      + " face-neighbour layers. "
+                    : std::string("'redistributionSweeps 0': the excess is not moved. ")).c_str()
+                << clampedAll << " cells were clamped to n = minimum with volume left over."
+                << (placementWarnings_ == 10 ? " (last such message)" : "") << endl;
+        }
+    }
     if (lostAll > 0)
     {
         Info<< "iDEM: warning: " << lostAll << " m^3 of particle volume could not be placed"
-            << " under the void-fraction minimum " << voidFraction_->minimum() << nl;
+            << " under the void-fraction minimum " << voidFraction_->minimum()
+            << " (" << clampedAll << " cells clamped; no room within 'redistributionSweeps' "
+            << voidFraction_->redistributionSweeps() << " layers)" << nl;
     }
     if (log_.valid())
     {

@@ -142,6 +142,12 @@ class iDEM
         label exchanges_;
         scalar lastDemTime_;
         label outsideWarned_;
+        //- Over-full / clamped cell counts last reported, and how many reports so far
+        label spreadReported_;
+        label clampedReported_;
+        label placementWarnings_;
+        //- Warnings of an unstable explicit drag so far
+        label explicitWarnings_;
         autoPtr<OFstream> log_;
 
     // Per-step particle lists (this processor's particles)

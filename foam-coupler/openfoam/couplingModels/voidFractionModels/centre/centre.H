@@ -7,8 +7,9 @@ Class
 Description
     The whole particle volume goes to the cell that holds its centre (CFDEM's
     "centre" model). Cheapest; n jumps when a particle crosses a face. Particles
-    larger than a cell are handled by the base class's lower bound and
-    neighbour redistribution.
+    larger than a cell, or several centres in one cell, are handled by the
+    base class's lower bound: the excess volume and the particles' force
+    shares move to neighbouring cells with room (voidFractionModel.H).
 
 Usage
     \verbatim

@@ -12,16 +12,21 @@ Description
 
       - solid volume of cell c:  Vs_c = sum_i w_ic V_i,  n_c = 1 - Vs_c/V_c
         (the porosity n of eqs. 1-2 of the seed paper);
-      - the lower bound: a cell whose solid volume would exceed (1 - minimum) V_c
-        (a particle larger than a cell, a dense pack) passes the excess to its
-        face neighbours in proportion to their free room, for up to
-        'redistributionSweeps' sweeps, so total particle volume is conserved as
+      - the lower bound n >= minimum: a cell whose solid volume would exceed
+        (1 - minimum) V_c (a particle larger than a cell, centres crowded in one
+        cell, a dense pack) passes the excess to the cells with free room within
+        1, 2, ... 'redistributionSweeps' face-neighbour layers, in proportion to
+        their free room (all over-full cells claim at once, so the result does
+        not depend on the cell numbering). The shares of the particles in that
+        cell move with the volume, so the total particle volume is conserved as
         long as there is room on this processor; what cannot be placed is
-        clipped and reported in the log;
-      - the same weights are used by the particle loop for the fluid state at
-        the particle and for sharing the particle's reaction force among cells,
-        so the momentum given to the fluid is exactly minus the force on the
-        particles.
+        clipped (n = minimum there) and reported in the log;
+      - the same (moved) weights are used by the particle loop for the fluid
+        state at the particle and for sharing the particle's reaction force
+        among cells, so the momentum given to the fluid is exactly minus the
+        force on the particles, and a cell's drag density matches its n.
+
+    See docs/couplingProperties.md, "voidFractionModel sub-dictionary".
 
 Usage
     In iDEMCoeffs of constant/couplingProperties:
@@ -38,8 +43,8 @@ Usage
     \table
         Property | Description                          | Type   | Required | Default
         type     | centre or divided                    | word   | yes |
-        minimum  | lower bound of the void fraction     | scalar | no  | 0.1
-        redistributionSweeps | neighbour sweeps for the excess | label | no | 20
+        minimum  | lower bound of the void fraction, in (0, 1) | scalar | no  | 0.1
+        redistributionSweeps | face-neighbour layers the excess may travel, >= 0 | label | no | 20
     \endtable
 
 SourceFiles
@@ -121,15 +126,31 @@ public:
     //- Lower bound of n
     scalar minimum() const { return minimum_; }
 
+    //- What setVoidfraction had to do to keep n >= minimum
+    struct placement
+    {
+        //- Solid volume that could not be placed (clipped) [m^3]
+        scalar lost;
+        //- Cells whose excess over (1 - minimum) V_c was moved to neighbours
+        label spreadCells;
+        //- Cells left at n = minimum with volume clipped (no room within reach)
+        label clampedCells;
+    };
+
     //- n from the particles' volumes and shares (weights[first[i] .. first[i+1]-1]
-    //  belong to particle i). Returns the solid volume that could not be placed.
-    scalar setVoidfraction
+    //  belong to particle i). The shares of particles in over-full cells are moved
+    //  to the cells that take their excess volume (so the force shares follow the
+    //  volume); first and weights are rewritten then.
+    placement setVoidfraction
     (
         const UList<scalar>& volumes,
-        const UList<label>& first,
-        const UList<cellWeight>& weights,
+        DynamicList<label>& first,
+        DynamicList<cellWeight>& weights,
         volScalarField& n
     ) const;
+
+    //- Maximum number of face-neighbour layers the excess may travel
+    label redistributionSweeps() const { return sweeps_; }
 };
 
 } // End namespace idem
