@@ -6,30 +6,44 @@
 
 namespace idem::narrowphase {
 
+namespace {
+
+/// cos and sin of the feature angle, evaluated once per angle (the narrow phase asks twice per
+/// pair with the same tolerance; the transcendental calls cost more than the feature test).
+struct AngleBounds {
+  double angle = -1.0, cosine = 1.0, sine = 0.0;
+};
+const AngleBounds& angleBounds(double angle) {
+  thread_local AngleBounds b;
+  if (b.angle != angle) b = {angle, std::cos(angle), std::sin(angle)};
+  return b;
+}
+
+}  // namespace
+
 FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d,
                               double featureAngle, int hint) {
   const shape::ConvexPolyhedron& s = *b.shape;
+  const AngleBounds& bounds = angleBounds(featureAngle);
   const Vec3 dl = rotation.transpose() * d;
   FeatureInfo f;
   f.vertex = s.supportIndex(dl, hint);
   // Faces at the support vertex only: the face whose normal is globally nearest to d need
   // not touch the support vertex on a polyhedron with sharp, narrow normal cones.
-  for (int k = 0; k < static_cast<int>(s.faces().size()); ++k) {
-    bool touches = false;
-    for (int v : s.faces()[k]) touches = touches || v == f.vertex;
-    if (!touches) continue;
+  for (int k : s.vertexFaces(f.vertex)) {
     const double c = s.faceNormals()[k].dot(dl);
     if (c > f.faceCosine) f.faceCosine = c, f.face = k;
   }
-  if (f.faceCosine >= std::cos(featureAngle)) {
+  if (f.faceCosine >= bounds.cosine) {
     f.kind = Feature::Face;
     return f;
   }
-  const double sinTol = std::sin(featureAngle);
+  const double sin2 = bounds.sine * bounds.sine;
   const Vec3& x = s.vertices()[f.vertex];
   for (int w : s.neighbours(f.vertex)) {
     const Vec3 e = s.vertices()[w] - x;
-    if (std::abs(e.dot(dl)) <= sinTol * e.norm()) {
+    const double along = e.dot(dl);
+    if (along * along <= sin2 * e.squaredNorm()) {
       f.kind = Feature::Edge;
       return f;
     }
@@ -38,12 +52,11 @@ FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d
   return f;
 }
 
-std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
-                                     const Vec3& m) {
-  std::vector<Vec3> out;
+void clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p, const Vec3& m,
+                        std::vector<Vec3>& out) {
+  out.clear();
   const std::size_t n = polygon.size();
-  if (n == 0) return out;
-  out.reserve(n + 2);
+  if (n == 0) return;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& a = polygon[k];
     const Vec3& b = polygon[(k + 1) % n];
@@ -58,6 +71,13 @@ std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec
       out.push_back(in + (si / (si - so)) * (ou - in));
     }
   }
+}
+
+std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
+                                     const Vec3& m) {
+  std::vector<Vec3> out;
+  out.reserve(polygon.size() + 2);
+  clipPolygonByPlane(polygon, p, m, out);
   return out;
 }
 
@@ -87,15 +107,15 @@ Vec3 polygonCentroid(const std::vector<Vec3>& polygon, double& area) {
 
 namespace {
 
-std::vector<Vec3> faceWorld(const Body& b, const Mat3& R, int face) {
-  std::vector<Vec3> out;
+void faceWorld(const Body& b, const Mat3& R, int face, std::vector<Vec3>& out) {
+  out.clear();
   for (int v : b.shape->faces()[face]) out.push_back(vertexWorld(b, R, v));
-  return out;
 }
 
-/// Clip `incident` to the prism over `reference` along `normal` (Sutherland–Hodgman).
-std::vector<Vec3> clipToReferencePrism(std::vector<Vec3> incident,
-                                       const std::vector<Vec3>& reference, const Vec3& normal) {
+/// Clip `incident` (in place) to the prism over `reference` along `normal` (Sutherland–Hodgman).
+void clipToReferencePrism(std::vector<Vec3>& incident, const std::vector<Vec3>& reference,
+                          const Vec3& normal) {
+  thread_local std::vector<Vec3> clipped;
   Vec3 centre = Vec3::Zero();
   for (const Vec3& p : reference) centre += p;
   centre /= static_cast<double>(reference.size());
@@ -104,43 +124,61 @@ std::vector<Vec3> clipToReferencePrism(std::vector<Vec3> incident,
     const Vec3& b = reference[(k + 1) % reference.size()];
     Vec3 m = normal.cross(b - a);
     if (m.dot(centre - a) < 0.0) m = -m;  // inward side plane
-    incident = clipPolygonByPlane(incident, a, m);
+    clipPolygonByPlane(incident, a, m, clipped);
+    incident.swap(clipped);
   }
-  return incident;
+}
+
+/// A monotonic stand-in for atan2(y, x) on (-pi, pi] (range (-2, 2]): sorting by it gives the
+/// same order without the transcendental call.
+double pseudoAngle(double y, double x) {
+  const double l1 = std::abs(x) + std::abs(y);
+  if (!(l1 > 0.0)) return 0.0;
+  const double r = x / l1;
+  return y >= 0.0 ? 1.0 - r : r - 1.0;
+}
+
+/// crossSection into `loop` (see the header), with scratch storage kept between calls.
+void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
+                      std::vector<Vec3>* penetrating, std::vector<Vec3>& loop) {
+  const shape::ConvexPolyhedron& s = *b.shape;
+  const int nv = static_cast<int>(s.vertices().size());
+  thread_local std::vector<double> h;
+  thread_local std::vector<Vec3> pts;
+  thread_local std::vector<std::pair<double, int>> order;
+  h.resize(nv);
+  for (int k = 0; k < nv; ++k) {
+    h[k] = n.dot(vertexWorld(b, R, k) - p);
+    if (penetrating && h[k] <= 0.0) penetrating->push_back(vertexWorld(b, R, k));
+  }
+  pts.clear();
+  loop.clear();
+  for (const shape::Edge& e : s.edges()) {
+    const double ha = h[e[0]], hb = h[e[1]];
+    if ((ha < 0.0) == (hb < 0.0)) continue;
+    const int in = ha < 0.0 ? e[0] : e[1], out = ha < 0.0 ? e[1] : e[0];
+    const Vec3 xi = vertexWorld(b, R, in), xo = vertexWorld(b, R, out);
+    pts.push_back(xi + (h[in] / (h[in] - h[out])) * (xo - xi));
+  }
+  if (pts.size() < 3) return;
+  // the section of a convex body is convex: order the points by angle about their mean
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& q : pts) mean += q;
+  mean /= static_cast<double>(pts.size());
+  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+  order.resize(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    order[k] = {pseudoAngle(v.dot(pts[k] - mean), u.dot(pts[k] - mean)), static_cast<int>(k)};
+  std::sort(order.begin(), order.end());
+  for (const auto& o : order) loop.push_back(pts[o.second]);
 }
 
 }  // namespace
 
 std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
                                std::vector<Vec3>* penetrating) {
-  const shape::ConvexPolyhedron& s = *b.shape;
-  const int nv = static_cast<int>(s.vertices().size());
-  std::vector<Vec3> x(nv);
-  std::vector<double> h(nv);
-  for (int k = 0; k < nv; ++k) {
-    x[k] = vertexWorld(b, R, k);
-    h[k] = n.dot(x[k] - p);
-    if (penetrating && h[k] <= 0.0) penetrating->push_back(x[k]);
-  }
-  std::vector<Vec3> pts;
-  for (const shape::Edge& e : s.edges()) {
-    const double ha = h[e[0]], hb = h[e[1]];
-    if ((ha < 0.0) == (hb < 0.0)) continue;
-    const int in = ha < 0.0 ? e[0] : e[1], out = ha < 0.0 ? e[1] : e[0];
-    pts.push_back(x[in] + (h[in] / (h[in] - h[out])) * (x[out] - x[in]));
-  }
-  if (pts.size() < 3) return {};
-  // the section of a convex body is convex: order the points by angle about their mean
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& q : pts) mean += q;
-  mean /= static_cast<double>(pts.size());
-  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
-  std::vector<std::pair<double, int>> order(pts.size());
-  for (std::size_t k = 0; k < pts.size(); ++k)
-    order[k] = {std::atan2(v.dot(pts[k] - mean), u.dot(pts[k] - mean)), static_cast<int>(k)};
-  std::sort(order.begin(), order.end());
   std::vector<Vec3> loop;
-  for (const auto& o : order) loop.push_back(pts[o.second]);
+  crossSectionInto(b, R, p, n, penetrating, loop);
   return loop;
 }
 
@@ -154,7 +192,16 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   out.featureJ = fj.kind;
   const Vec3 middle = 0.5 * (witnessI + witnessJ);
   out.point = middle;
+  // A vertex against a face: the force acts on the witness line through the
+  // vertex, the gradient of the depth s_n = h_j(n) + h_i(-n) with respect to both poses (the
+  // support points move the depth, envelope theorem), so that the Hertz force derives from
+  // U = 2/5 K s_n^{5/2} (eqs. 5-6) and an elastic collision keeps its energy. The centroid
+  // of the section would act up to a fifth of the grain off that line (measured: -12 % / +2.7 %
+  // of the energy in one elastic collision, validation/stability finding 1). Nothing below is
+  // needed then: the overlap polygon is not built (area 0). Edge-edge: the point between
+  // the closest points of the two edges (the witness points).
   if (fi.kind != Feature::Face && fj.kind != Feature::Face) return out;
+  if (fi.kind == Feature::Vertex || fj.kind == Feature::Vertex) return out;
 
   // Phase 1: reference face = the face feature best aligned with the normal (ties: body j)
   const bool refIsJ =
@@ -165,12 +212,12 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   const Mat3& Rinc = refIsJ ? Ri : Rj;
   const int refFace = refIsJ ? fj.face : fi.face;
   const Vec3 refNormal = Rref * ref.shape->faceNormals()[refFace];
-  const std::vector<Vec3> reference = faceWorld(ref, Rref, refFace);
+  thread_local std::vector<Vec3> reference, overlap;
+  faceWorld(ref, Rref, refFace, reference);
 
   // Phase 2: section of the incident body by the reference plane, clipped to the reference face
-  std::vector<Vec3> below;
-  const std::vector<Vec3> section = crossSection(inc, Rinc, reference[0], refNormal, &below);
-  const std::vector<Vec3> overlap = clipToReferencePrism(section, reference, normal);
+  crossSectionInto(inc, Rinc, reference[0], refNormal, nullptr, overlap);
+  clipToReferencePrism(overlap, reference, normal);
 
   // Phase 3: centroid (sliver or touching: mean of the incident vertices in the prism)
   const double scale = pairScale(i, j);
@@ -179,26 +226,16 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   if (!overlap.empty()) c = polygonCentroid(overlap, area);
   if (!(area > 1e-24 * scale * scale)) {
     area = 0.0;
-    std::vector<Vec3> near;
     const double tol = tolerances.touching * scale + std::max(0.0, normal.dot(witnessJ - witnessI));
+    Vec3 sum = Vec3::Zero();
+    int near = 0;
     for (int k = 0; k < static_cast<int>(inc.shape->vertices().size()); ++k) {
       const Vec3 x = vertexWorld(inc, Rinc, k);
-      if (refNormal.dot(x - reference[0]) <= tol) near.push_back(x);
+      if (refNormal.dot(x - reference[0]) <= tol) sum += x, ++near;
     }
-    if (!near.empty()) {
-      c = Vec3::Zero();
-      for (const Vec3& x : near) c += x;
-      c /= static_cast<double>(near.size());
-    }
+    if (near > 0) c = sum / static_cast<double>(near);
   }
   out.area = area;
-  // A vertex against a face: the force acts on the witness line through the vertex, the
-  // gradient of the depth s_n = h_j(n) + h_i(-n) with respect to both poses (the support
-  // points move the depth, envelope theorem), so that the Hertz force derives from
-  // U = 2/5 K s_n^{5/2} (eqs. 5-6) and an elastic collision keeps its energy. The centroid
-  // of the section would act up to a fifth of the grain off that line (measured: -12 % / +2.7 %
-  // of the energy in one elastic collision, validation/stability finding 1).
-  if (fi.kind == Feature::Vertex || fj.kind == Feature::Vertex) return out;
   // Phase 4 (edge-face, face-face): to the mid-plane of the overlap, like the sphere contact point
   const double midHeight = normal.dot(middle);
   out.point = c + (midHeight - normal.dot(c)) * normal;

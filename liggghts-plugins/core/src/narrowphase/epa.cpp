@@ -78,10 +78,12 @@ bool blowUpToTetrahedron(const PosedPair& pair, Simplex& s, int& hintI, int& hin
     const Vec3 e1 = d.cross(Vec3::Unit(k)).normalized(), e2 = d.cross(e1);
     SupportPoint best;
     double bestDist = 0.0;
+    // cos and sin of k pi / 3, k = 0..5
+    constexpr double kHalfSqrt3 = 0.86602540378443864676;
+    constexpr double kCos[6] = {1.0, 0.5, -0.5, -1.0, -0.5, 0.5};
+    constexpr double kSin[6] = {0.0, kHalfSqrt3, kHalfSqrt3, 0.0, -kHalfSqrt3, -kHalfSqrt3};
     for (int step = 0; step < 6; ++step) {
-      const double angle = step * M_PI / 3.0;
-      const SupportPoint w =
-          minkowskiSupport(pair, std::cos(angle) * e1 + std::sin(angle) * e2, hintI, hintJ);
+      const SupportPoint w = minkowskiSupport(pair, kCos[step] * e1 + kSin[step] * e2, hintI, hintJ);
       const double dist = (w.w - s.p[0].w).cross(d).norm();
       if (dist > bestDist) bestDist = dist, best = w;
     }
@@ -137,9 +139,10 @@ struct HorizonEdge {
 };
 
 /// Phase 3: remove the faces seen from w (flood fill from `start`) and return the horizon.
-std::vector<HorizonEdge> carveVisible(Polytope& poly, int start, const Vec3& w) {
-  std::vector<HorizonEdge> horizon;
-  std::vector<int> stack = {start};
+void carveVisible(Polytope& poly, int start, const Vec3& w, std::vector<HorizonEdge>& horizon) {
+  thread_local std::vector<int> stack;
+  horizon.clear();
+  stack.assign(1, start);
   poly.faces[start].alive = false;
   while (!stack.empty()) {
     const int f = stack.back();
@@ -157,12 +160,12 @@ std::vector<HorizonEdge> carveVisible(Polytope& poly, int start, const Vec3& w) 
       }
     }
   }
-  return horizon;
 }
 
 /// Phase 4: fan the horizon to the new vertex and stitch the adjacency.
 void fanHorizon(Polytope& poly, const std::vector<HorizonEdge>& horizon, int wIndex) {
-  std::vector<int> created;
+  thread_local std::vector<int> created;
+  created.clear();
   for (const HorizonEdge& h : horizon) {
     EpaFace& g = poly.faces[h.face];
     const int p = g.v[h.edge], q = g.v[(h.edge + 1) % 3];
@@ -210,9 +213,11 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
               int maxIterations) {
   Simplex s = simplex;
   if (!blowUpToTetrahedron(pair, s, hintI, hintJ, scale)) return EpaResult{};
-  Polytope poly;
-  poly.verts.reserve(64);
-  poly.faces.reserve(256);
+  // Storage kept between calls (cleared, not freed): EPA runs for every colliding pair.
+  thread_local Polytope poly;
+  thread_local std::vector<HorizonEdge> horizon;
+  poly.verts.clear();
+  poly.faces.clear();
   initialPolytope(s, poly);
   const double eps = 1e-13 * scale;
   int f = closestFace(poly);
@@ -224,7 +229,7 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
     if (poly.contains(w) || n.dot(w.w) - poly.faces[f].dist <= eps)
       return finish(poly, f, it, true);
     poly.verts.push_back(w);
-    const std::vector<HorizonEdge> horizon = carveVisible(poly, f, w.w);
+    carveVisible(poly, f, w.w, horizon);
     fanHorizon(poly, horizon, static_cast<int>(poly.verts.size()) - 1);
   }
   f = closestFace(poly);

@@ -196,17 +196,28 @@ ConvexPolyhedron ConvexPolyhedron::fromHullOfValidPoints(const std::vector<Vec3>
     p.boundingRadius_ = std::max(p.boundingRadius_, p.vertices_.back().norm());
   }
   p.faces_ = std::move(hull.faces);
-  p.neighbours_.resize(p.vertices_.size());
-  for (const Face& f : p.faces_) {
+  const int nv = static_cast<int>(p.vertices_.size());
+  std::vector<std::vector<int>> neighbours(nv), vertexFaces(nv);
+  for (int fi = 0; fi < static_cast<int>(p.faces_.size()); ++fi) {
+    const Face& f = p.faces_[fi];
     const Vec3 n = newellVector(p.vertices_, f);
     p.faceAreas_.push_back(0.5 * n.norm());
     p.faceNormals_.push_back(n.normalized());
     for (std::size_t k = 0; k < f.size(); ++k) {
       const int a = f[k], b = f[(k + 1) % f.size()];
       if (a < b) p.edges_.push_back({a, b});  // each edge appears once as a < b
-      p.neighbours_[a].push_back(b);
+      neighbours[a].push_back(b);
+      vertexFaces[a].push_back(fi);
     }
   }
+  auto compress = [nv](const std::vector<std::vector<int>>& rows, Adjacency& out) {
+    for (int v = 0; v < nv; ++v) {
+      out.indices.insert(out.indices.end(), rows[v].begin(), rows[v].end());
+      out.offsets.push_back(static_cast<int>(out.indices.size()));
+    }
+  };
+  compress(neighbours, p.neighbours_);
+  compress(vertexFaces, p.vertexFaces_);
   std::sort(p.edges_.begin(), p.edges_.end());
   return p;
 }
@@ -240,23 +251,6 @@ ConvexPolyhedron ConvexPolyhedron::scaledToEquivalentDiameter(double diameter) c
         "ConvexPolyhedron::scaledToEquivalentDiameter: diameter must be finite and > 0, got " +
         std::to_string(diameter));
   return scaled(diameter / equivalentDiameter());
-}
-
-int ConvexPolyhedron::supportIndex(const Vec3& direction, int startHint) const {
-  int best = (startHint >= 0 && startHint < static_cast<int>(vertices_.size())) ? startHint : 0;
-  double value = direction.dot(vertices_[best]);
-  for (bool moved = true; moved;) {
-    moved = false;
-    for (int n : neighbours_[best]) {
-      const double s = direction.dot(vertices_[n]);
-      if (s > value) {
-        value = s;
-        best = n;
-        moved = true;
-      }
-    }
-  }
-  return best;
 }
 
 int ConvexPolyhedron::supportingFaceIndex(const Vec3& direction) const {

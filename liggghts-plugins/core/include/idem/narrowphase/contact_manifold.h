@@ -37,8 +37,9 @@
 // a single-point Hertz law) and cut the incident BODY, so that an edge sinking into a face
 // gives a section centred on it rather than biased towards one of its adjacent faces. A
 // section without area (touching, s_n ~ 0) falls back to the mean of the incident vertices
-// within s_n of the reference plane. The clipped area is returned for vertex-face contacts
-// too (`contactArea`). Witness points: for edge-edge the closest points of the two edges, for
+// within s_n of the reference plane. The clipped area (`contactArea`) is returned for
+// edge-face and face-face contacts; a contact with a vertex feature does not build the polygon
+// (its point is on the witness line) and reports area 0. Witness points: for edge-edge the closest points of the two edges, for
 // vertex-face the vertex and its projection on the face.
 #pragma once
 
@@ -80,6 +81,9 @@ std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, cons
 /// Sutherland–Hodgman: the part of a planar polygon with (x - p) . m >= 0.
 std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
                                      const Vec3& m);
+/// The same into `out` (cleared first; its storage is reused: no allocation in a loop).
+void clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p, const Vec3& m,
+                        std::vector<Vec3>& out);
 /// Area centroid of a planar polygon (fan triangulation); falls back to the vertex mean when
 /// the area is zero. `area` receives |vector area|.
 Vec3 polygonCentroid(const std::vector<Vec3>& polygon, double& area);

@@ -20,6 +20,15 @@ namespace idem::shape {
 
 using Edge = std::array<int, 2>;  ///< vertex indices, first < second
 
+/// A read-only run of indices (a row of a compressed adjacency table).
+struct IndexRange {
+  const int* first = nullptr;
+  const int* last = nullptr;
+  const int* begin() const { return first; }
+  const int* end() const { return last; }
+  int size() const { return static_cast<int>(last - first); }
+};
+
 /// Tolerances for building a polyhedron, RELATIVE to the diagonal D of the input points'
 /// axis-aligned bounding box (so they do not depend on units: metres or millimetres).
 struct Tolerances {
@@ -60,7 +69,9 @@ class ConvexPolyhedron {
   const std::vector<Vec3>& faceNormals() const { return faceNormals_; }
   const std::vector<double>& faceAreas() const { return faceAreas_; }
   /// Vertices joined to vertex i by an edge.
-  const std::vector<int>& neighbours(int i) const { return neighbours_[i]; }
+  IndexRange neighbours(int i) const { return row(neighbours_, i); }
+  /// Faces that have vertex i as a corner (the faces of its normal cone).
+  IndexRange vertexFaces(int i) const { return row(vertexFaces_, i); }
 
   // --- mass properties --------------------------------------------------------------------
   double volume() const { return volume_; }
@@ -111,13 +122,41 @@ class ConvexPolyhedron {
   std::vector<Edge> edges_;
   std::vector<Vec3> faceNormals_;
   std::vector<double> faceAreas_;
-  std::vector<std::vector<int>> neighbours_;
+  /// Per-vertex adjacency, compressed rows (offsets[i] .. offsets[i+1] in indices): the
+  /// support hill-climb reads it for every query, so it is kept contiguous.
+  struct Adjacency {
+    std::vector<int> offsets{0};
+    std::vector<int> indices;
+  };
+  static IndexRange row(const Adjacency& a, int i) {
+    return {a.indices.data() + a.offsets[i], a.indices.data() + a.offsets[i + 1]};
+  }
+  Adjacency neighbours_;
+  Adjacency vertexFaces_;
   double volume_ = 0.0;
   Vec3 principalMoments_ = Vec3::Zero();
   Mat3 rotation_ = Mat3::Identity();
   Vec3 inputCentroid_ = Vec3::Zero();
   double boundingRadius_ = 0.0;
 };
+
+// Inline: the narrow phase calls it a dozen times per contact and step.
+inline int ConvexPolyhedron::supportIndex(const Vec3& direction, int startHint) const {
+  int best = (startHint >= 0 && startHint < static_cast<int>(vertices_.size())) ? startHint : 0;
+  double value = direction.dot(vertices_[best]);
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int n : neighbours(best)) {
+      const double s = direction.dot(vertices_[n]);
+      if (s > value) {
+        value = s;
+        best = n;
+        moved = true;
+      }
+    }
+  }
+  return best;
+}
 
 /// Equivalent-volume sphere diameter of a volume, (6 V / pi)^(1/3).
 double equivalentDiameter(double volume);
