@@ -1,23 +1,50 @@
 // FAST method: warm-started GJK, EPA, support-function depth, clipped contact point.
 // See idem/narrowphase/gjk_epa.h (algorithms, deviations) and contact_manifold.h.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "idem/narrowphase/contact_manifold.h"
 #include "idem/narrowphase/gjk_epa.h"
 
 namespace idem::narrowphase {
 
+// Packing: the indices are integers below 2^13, so hints, sizes and pairs combine into
+// integers below 2^53, which a double holds exactly.
+namespace {
+constexpr std::uint64_t kIndexBase = SeparationCache::kMaxIndex + 1;  // 2^13
+constexpr std::uint64_t kPairBase = kIndexBase * kIndexBase;          // 2^26
+bool packable(int index) { return index >= 0 && index <= SeparationCache::kMaxIndex; }
+}  // namespace
+
 void SeparationCache::toArray(double* out) const {
-  out[0] = direction.x(), out[1] = direction.y(), out[2] = direction.z();
-  out[3] = hintI, out[4] = hintJ, out[5] = valid ? 1.0 : 0.0;
+  const bool keep = valid && std::isfinite(direction.squaredNorm());
+  out[0] = keep ? direction.x() : 0.0;
+  out[1] = keep ? direction.y() : 0.0;
+  out[2] = keep ? direction.z() : 0.0;
+  int size = simplexSize;
+  for (int k = 0; k < size; ++k)
+    if (!packable(simplex[k][0]) || !packable(simplex[k][1])) size = 0;
+  std::uint64_t pairs[4] = {0, 0, 0, 0};
+  for (int k = 0; k < size; ++k) pairs[k] = simplex[k][0] + kIndexBase * simplex[k][1];
+  const std::uint64_t hints = (packable(hintI) ? hintI : 0) + kIndexBase * (packable(hintJ) ? hintJ : 0);
+  out[3] = static_cast<double>(hints + kPairBase * static_cast<std::uint64_t>(size));
+  out[4] = static_cast<double>(pairs[0] + kPairBase * pairs[1]);
+  out[5] = static_cast<double>(pairs[2] + kPairBase * pairs[3]);
 }
 
 SeparationCache SeparationCache::fromArray(const double* in) {
   SeparationCache c;
   c.direction = Vec3(in[0], in[1], in[2]);
-  c.hintI = static_cast<int>(in[3]);
-  c.hintJ = static_cast<int>(in[4]);
-  c.valid = in[5] != 0.0 && c.direction.squaredNorm() > 0.0;
+  c.valid = c.direction.squaredNorm() > 0.0;
+  auto word = [](double x) { return x >= 0.0 && x < 9.0e15 ? static_cast<std::uint64_t>(x) : 0; };
+  const std::uint64_t w3 = word(in[3]), w4 = word(in[4]), w5 = word(in[5]);
+  c.hintI = static_cast<int>(w3 % kIndexBase);
+  c.hintJ = static_cast<int>((w3 / kIndexBase) % kIndexBase);
+  c.simplexSize = static_cast<int>(std::min<std::uint64_t>(w3 / kPairBase, 4));
+  const std::uint64_t pairs[4] = {w4 % kPairBase, w4 / kPairBase, w5 % kPairBase, w5 / kPairBase};
+  for (int k = 0; k < 4; ++k)
+    c.simplex[k] = {static_cast<int>(pairs[k] % kIndexBase), static_cast<int>(pairs[k] / kIndexBase)};
   return c;
 }
 
@@ -47,6 +74,24 @@ bool separatedByCache(const PosedPair& pair, SeparationCache& cache, double tole
   r.witnessI = a, r.witnessJ = b;
   r.contactPoint = 0.5 * (a + b);
   return true;
+}
+
+/// Last step's simplex at the new poses (empty if an index does not fit the shapes).
+detail::Simplex cachedSimplex(const PosedPair& pair, const SeparationCache& cache) {
+  detail::Simplex s;
+  const int ni = static_cast<int>(pair.i.shape->vertices().size());
+  const int nj = static_cast<int>(pair.j.shape->vertices().size());
+  for (int k = 0; k < cache.simplexSize; ++k) {
+    const int ia = cache.simplex[k][0], ib = cache.simplex[k][1];
+    if (ia >= ni || ib >= nj) return detail::Simplex{};
+    detail::SupportPoint& p = s.p[k];
+    p.ia = ia, p.ib = ib;
+    p.a = vertexWorld(pair.i, pair.Ri, ia);
+    p.b = vertexWorld(pair.j, pair.Rj, ib);
+    p.w = p.a - p.b;
+  }
+  s.size = cache.simplexSize;
+  return s;
 }
 
 /// Depth along a fixed normal from the support functions: s_n = h_j(n) + h_i(-n).
@@ -90,9 +135,11 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
   Vec3 start = cache.valid ? cache.direction : Vec3(i.pose.position - j.pose.position);
   if (!(start.squaredNorm() > 0.0)) start = Vec3::UnitX();
 
-  // Phase 1: GJK distance.
+  // Phase 1: GJK distance, from last step's simplex when there is one.
+  detail::Simplex warm;
+  if (cache.valid) warm = cachedSimplex(pair, cache);
   const detail::GjkResult g =
-      detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations);
+      detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
   r.iterations = g.iterations;
   if (g.outcome != detail::GjkOutcome::Intersecting) {
     const double dist = g.v.norm();
@@ -131,6 +178,8 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
   cache.direction = r.normal;
   cache.hintI = hintI, cache.hintJ = hintJ;
   cache.valid = std::isfinite(r.normal.squaredNorm());
+  cache.simplexSize = g.simplex.size;
+  for (int k = 0; k < g.simplex.size; ++k) cache.simplex[k] = {g.simplex.p[k].ia, g.simplex.p[k].ib};
   return r;
 }
 

@@ -175,16 +175,30 @@ void witnessPoints(const Simplex& s, const std::array<double, 4>& lambda, GjkRes
 }  // namespace
 
 GjkResult gjk(const PosedPair& pair, const Vec3& initialDirection, int& hintI, int& hintJ,
-              double originTolerance, int maxIterations) {
+              double originTolerance, int maxIterations, const Simplex& warm) {
   // relative termination |v|^2 - v.w <= kRelative |v|^2 (van den Bergen 2004, eq. 4.9)
   constexpr double kRelative = 1e-12;
   GjkResult r;
   Simplex& s = r.simplex;
-  Vec3 dir = initialDirection.squaredNorm() > 0.0 ? initialDirection : Vec3::UnitX();
-  s.p[0] = minkowskiSupport(pair, -dir, hintI, hintJ);
-  s.size = 1;
   std::array<double, 4> lambda = {1.0, 0.0, 0.0, 0.0};
-  Vec3 v = s.p[0].w;
+  Vec3 v;
+  if (warm.size > 0) {
+    // Restart from points of A - B: the closest point of their hull to the origin is where
+    // GJK continues (or the origin is already enclosed).
+    s = warm;
+    const Closest c = closestPoint(s, lambda);
+    if (c.containsOrigin) {
+      r.outcome = GjkOutcome::Intersecting;
+      r.iterations = 1;
+      return r;
+    }
+    v = c.v;
+  } else {
+    const Vec3 dir = initialDirection.squaredNorm() > 0.0 ? initialDirection : Vec3::UnitX();
+    s.p[0] = minkowskiSupport(pair, -dir, hintI, hintJ);
+    s.size = 1;
+    v = s.p[0].w;
+  }
   double vv = v.squaredNorm();
   const double tol2 = originTolerance * originTolerance;
   for (r.iterations = 1; r.iterations <= maxIterations; ++r.iterations) {

@@ -300,6 +300,89 @@ TEST(NarrowPhaseFast, WarmStartCacheGivesTheSameAnswer) {
   }
 }
 
+TEST(NarrowPhaseFast, CachePacksExactlyIntoTheHistoryDoubles) {
+  SeparationCache c;
+  c.direction = Vec3(0.6, -0.8, 0.0);
+  c.valid = true;
+  c.hintI = 8191, c.hintJ = 17;
+  c.simplexSize = 4;
+  c.simplex = {{{0, 8191}, {8191, 0}, {4095, 12}, {7, 8000}}};
+  double packed[SeparationCache::kSize];
+  c.toArray(packed);
+  const SeparationCache d = SeparationCache::fromArray(packed);
+  EXPECT_TRUE(d.valid);
+  EXPECT_EQ(d.direction, c.direction);
+  EXPECT_EQ(d.hintI, c.hintI);
+  EXPECT_EQ(d.hintJ, c.hintJ);
+  ASSERT_EQ(d.simplexSize, 4);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(d.simplex[k], c.simplex[k]) << k;
+  // an index that does not fit 13 bits: the simplex is not kept (GJK starts cold), the rest is
+  c.simplex[2] = {8192, 3};
+  c.toArray(packed);
+  const SeparationCache e = SeparationCache::fromArray(packed);
+  EXPECT_EQ(e.simplexSize, 0);
+  EXPECT_EQ(e.hintI, c.hintI);
+  // a zeroed record (an opened contact) is an empty cache
+  double zero[SeparationCache::kSize] = {};
+  EXPECT_FALSE(SeparationCache::fromArray(zero).valid);
+  EXPECT_EQ(SeparationCache::fromArray(zero).simplexSize, 0);
+}
+
+TEST(NarrowPhaseFast, LastStepsSimplexThroughTheHistoryGivesTheColdAnswerWithoutGjkWork) {
+  // A lasting contact as the pair style sees it: the cache goes through the history doubles
+  // every step. The answer must be the cold start's. The GJK work: a cold start needs at
+  // least four support points to enclose the origin; last step's tetrahedron, moved by one
+  // DEM step, still encloses it, so GJK ends at once (1 iteration, no support query).
+  std::mt19937_64 rng(45);
+  const shape::ConvexPolyhedron a = shape::randomSpheroidPolyhedron(25, 1.5, 5);
+  const shape::ConvexPolyhedron b = shape::randomSpheroidPolyhedron(25, 0.75, 6);
+  double history[SeparationCache::kSize] = {};
+  Quat qi = randomRotation(rng), qj = randomRotation(rng);
+  long coldGjk = 0, warmGjk = 0;
+  int colliding = 0;
+  // pressed together, rolling and sliding by DEM-like steps (1e-4 of the size per step)
+  for (int step = 0; step < 300; ++step) {
+    qi = (qi * Quat(Eigen::AngleAxisd(2e-4, Vec3(1, 0.2, -0.3).normalized()))).normalized();
+    qj = (qj * Quat(Eigen::AngleAxisd(1e-4, Vec3(0.1, 1, 0.5).normalized()))).normalized();
+    const Vec3 xi(0.75 + 0.01 * std::sin(0.01 * step), 1e-4 * step, 0.0);
+    Body i{&a, {xi, qi}}, j{&b, {Vec3::Zero(), qj}};
+    SeparationCache cold;
+    SeparationCache warm = SeparationCache::fromArray(history);
+    const ContactResult rc = fastContact(i, j, cold);
+    const ContactResult rw = fastContact(i, j, warm);
+    ASSERT_EQ(rc.status, rw.status) << step;
+    if (rc.status == ContactStatus::Colliding) {
+      ++colliding;
+      EXPECT_NEAR(rw.overlap, rc.overlap, 1e-12) << step;
+      EXPECT_NEAR((rw.normal - rc.normal).norm(), 0.0, 1e-9) << step;
+      EXPECT_NEAR((rw.contactPoint - rc.contactPoint).norm(), 0.0, 1e-9) << step;
+      // GJK alone, cold and from the cached simplex (as fastContact runs it, about the midpoint)
+      const SeparationCache before = SeparationCache::fromArray(history);
+      const Vec3 mid = 0.5 * (i.pose.position + j.pose.position);
+      const Body si = shifted(i, mid), sj = shifted(j, mid);
+      const detail::PosedPair pair(si, sj);
+      detail::Simplex start;
+      for (int k = 0; k < before.simplexSize; ++k) {
+        detail::SupportPoint& p = start.p[k];
+        p.ia = before.simplex[k][0], p.ib = before.simplex[k][1];
+        p.a = vertexWorld(si, pair.Ri, p.ia), p.b = vertexWorld(sj, pair.Rj, p.ib);
+        p.w = p.a - p.b;
+      }
+      start.size = before.simplexSize;
+      int hi = 0, hj = 0;
+      coldGjk += detail::gjk(pair, before.direction, hi, hj, 0.0, 64).iterations;
+      hi = hj = 0;
+      warmGjk += detail::gjk(pair, before.direction, hi, hj, 0.0, 64, start).iterations;
+    }
+    warm.toArray(history);
+  }
+  ASSERT_GT(colliding, 250);
+  // gjk() counts its loop passes: the first point comes before the loop, each pass adds one
+  EXPECT_GE(coldGjk, 3L * colliding) << "a cold start encloses the origin with >= 4 points";
+  EXPECT_LE(warmGjk, 1.1 * colliding) << "cold " << coldGjk << ", warm " << warmGjk
+                                      << " GJK iterations over " << colliding << " contacts";
+}
+
 TEST(NarrowPhaseFast, VertexAndEdgeContactsActOnTheGradientOfTheDepth) {
   // The Hertz force F = K s_n^{3/2} n at the contact point p is -grad U of U = 2/5 K s_n^{5/2}
   // only if ds_n/dx_i = -n, ds_n/dx_j = n, ds_n/dtheta_i = n x (p - x_i) and

@@ -21,7 +21,8 @@
 //     closest-point direction is reported (EPA's face through the origin is then arbitrary).
 //
 // Warm start: the caller keeps one SeparationCache per pair and passes it back each step; it
-// holds the last normal and the last support vertices (hill-climbing hints). With
+// holds the last normal, the last support vertices (hill-climbing hints) and the vertex pairs
+// of the last GJK simplex (GJK restarts from them: any points of A - B are a valid start). With
 // separatedEarlyOut, a cached direction that still separates the pair answers Separated
 // after two support evaluations (the gap returned is then a LOWER bound of the distance).
 #pragma once
@@ -38,6 +39,13 @@ struct SeparationCache {
   int hintI = 0;                  ///< last support vertex of body i (hill-climbing start)
   int hintJ = 0;                  ///< last support vertex of body j
   bool valid = false;
+  /// Vertex pairs (of body i, of body j) of the last GJK simplex: GJK restarts from it, so
+  /// that a lasting contact needs one or two support queries instead of five or six.
+  std::array<std::array<int, 2>, 4> simplex{};
+  int simplexSize = 0;
+  /// Vertex indices up to this are kept (13 bits each, so that the state packs exactly into
+  /// kSize doubles); a shape with more vertices simply does not keep its simplex.
+  static constexpr int kMaxIndex = 8191;
   static constexpr int kSize = 6;  ///< doubles when flattened for LIGGGHTS history
   void toArray(double* out) const;
   static SeparationCache fromArray(const double* in);
@@ -92,10 +100,12 @@ struct GjkResult {
   int iterations = 0;
 };
 
-/// GJK from the initial direction (from j to i, need not be unit). `originTolerance` is the
-/// |v| below which the origin counts as reached (the pair then goes to EPA).
+/// GJK from the initial direction (from j to i, need not be unit), or from `warm` (points of
+/// A - B, e.g. last step's simplex re-evaluated at the new poses) when it is not empty.
+/// `originTolerance` is the |v| below which the origin counts as reached (the pair then goes
+/// to EPA).
 GjkResult gjk(const PosedPair& pair, const Vec3& initialDirection, int& hintI, int& hintJ,
-              double originTolerance, int maxIterations);
+              double originTolerance, int maxIterations, const Simplex& warm = Simplex{});
 
 struct EpaResult {
   bool converged = false;
