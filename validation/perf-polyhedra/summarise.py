@@ -31,6 +31,12 @@ def runs(name):
     rs = a[cand[:, 0], 4] + a[cand[:, 1], 4]
     overl = int((d < rs).sum())
     within_skin = int((d < rs + 0.001).sum())
+    contacts = None  # true particle-particle contacts at the snapshot (run.sh --yade only)
+    cpath = os.path.join(work, name + ".contacts")
+    if os.path.exists(cpath):
+        cl = open(cpath).read().split("\n")
+        j = next(k for k, l in enumerate(cl) if l.startswith("ITEM: ENTRIES"))
+        contacts = sum(1 for l in cl[j + 1:] if len(l.split()) >= 5)
     out = []
     for k, label in ((2, "fast"), (3, "exact")):
         if k >= len(loops):
@@ -41,7 +47,7 @@ def runs(name):
                         neigh=neigh[k], overlaps=overl, within_skin=within_skin,
                         narrow_share=overl / max(neigh[k], 1),
                         us_per_contact=1e6 * pairs[k] / (steps * max(overl, 1)),
-                        rss_mb=rss / 1024.0, ke_settled=kes, ke_end=ke[k - 2] if len(ke) > k - 2 else float("nan"),
+                        rss_mb=rss / 1024.0, contacts=contacts, ke_settled=kes, ke_end=ke[k - 2] if len(ke) > k - 2 else float("nan"),
                         load=loads.get(name, "")))
     return out
 
@@ -80,4 +86,73 @@ half = [r for r in rows if r["run"] == "ar1half"]
 for h in half:
     full = next(r for r in rows if r["run"] == "ar1" and r["method"] == h["method"])
     print(f"scaling {h['method']}: {h['n']} grains {h['us_per_ps']:.3f} us/particle-step, {full['n']} grains {full['us_per_ps']:.3f}")
+yade_out = os.path.join(work, "yade.out")
+if os.path.exists(yade_out):  # run.sh --yade: the peer comparison on the settled AR 1.0 bed
+    y = dict(l.strip().split("=", 1) for l in open(yade_out) if "=" in l)
+    yrss = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)",
+                         open(os.path.join(work, "yade.time")).read()).group(1)) / 1024.0
+    yn, ysteps, yloop = int(y["n"]), int(y["steps"]), float(y["loop"])
+    ycont = int(y["touch_pp_start"])
+    yrow = dict(code="Yade " + y.get("version", ""), method="Volumetric (CGAL)", n=yn, steps=ysteps,
+                us_per_ps=float(y["us_per_ps"]), pair_us_per_ps=1e6 * float(y["interaction_loop"]) / (yn * ysteps),
+                contacts=ycont, wall_contacts=int(y["touch_pw_start"]), narrow=int(y["pairs_start"]),
+                rss_mb=yrss, load=loads.get("yade", y.get("load", "")))
+    yrow["loop_us_per_contact"] = 1e6 * yloop / (ysteps * max(ycont, 1))
+    yrow["pair_us_per_narrow"] = 1e6 * float(y["interaction_loop"]) / (ysteps * max(yrow["narrow"], 1))
+    comp = []
+    for r in rows:
+        if r["run"] not in ("sphere", "ar1"):
+            continue
+        c = dict(code="iDEM", method=r["method"] if r["run"] != "sphere" else "spheres hertz/mindlin",
+                 n=r["n"], steps=r["steps"], us_per_ps=r["us_per_ps"], pair_us_per_ps=r["pair_us_per_ps"],
+                 contacts=r["contacts"], wall_contacts=None, narrow=r["overlaps"], rss_mb=r["rss_mb"],
+                 load=r["load"])
+        c["loop_us_per_contact"] = (1e6 * r["loop"] / (r["steps"] * r["contacts"])) if r["contacts"] else float("nan")
+        c["pair_us_per_narrow"] = r["us_per_contact"]
+        comp.append(c)
+    comp.append(yrow)
+
+    def cpu_share(name):  # share of a core the whole process got (the machine is shared)
+        m = re.search(r"Percent of CPU this job got: (\d+)%", open(os.path.join(work, name + ".time")).read())
+        return int(m.group(1)) if m else None
+    for c, name in zip(comp, ("sphere", "ar1", "ar1", "yade")):
+        c["cpu_pct"] = cpu_share(name)
+    for c in comp:
+        c["yade_over_this_ps"] = yrow["us_per_ps"] / c["us_per_ps"]
+        c["yade_over_this_contact"] = yrow["loop_us_per_contact"] / c["loop_us_per_contact"]
+    ykeys = ["code", "method", "n", "steps", "us_per_ps", "pair_us_per_ps", "contacts", "wall_contacts",
+             "loop_us_per_contact", "narrow", "pair_us_per_narrow", "yade_over_this_ps",
+             "yade_over_this_contact", "rss_mb", "cpu_pct", "load"]
+    with open(os.path.join(res, "yade.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(ykeys)
+        for c in comp:
+            w.writerow([c[k] for k in ykeys])
+
+    def fmt(v, spec):
+        return "" if v is None else format(v, spec)
+    ymd = ["# perf-polyhedra: iDEM vs Yade on the settled AR 1.0 bed", "", "```", stamp.strip(),
+           "yade: NRELAX=%s NSTEP=%s verletDist=%s kn=%.4g N/m^3 ks=%.4g N/m damping=%.3f threads=%s" % (
+               y["nrelax"], y["steps"], y.get("verlet", "0"), float(y["kn"]), float(y["ks"]),
+               float(y["damping"]), y["threads"]), "```", "",
+           "| code | model | grains | timed steps | loop us/particle-step | pair (Yade: InteractionLoop) us/particle-step | "
+           "particle contacts | wall contacts | loop us per contact-step | narrow-phase pairs | pair us per narrow-phase pair-step | "
+           "Yade / this, per particle-step | Yade / this, per contact | peak RSS MB | CPU % of process | load |",
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for c in comp:
+        ymd.append(f"| {c['code']} | {c['method']} | {c['n']} | {c['steps']} | {c['us_per_ps']:.3f} | {c['pair_us_per_ps']:.3f} | "
+                   f"{fmt(c['contacts'], 'd')} | {fmt(c['wall_contacts'], 'd')} | {c['loop_us_per_contact']:.3f} | {c['narrow']} | "
+                   f"{c['pair_us_per_narrow']:.3f} | {c['yade_over_this_ps']:.1f} | {c['yade_over_this_contact']:.1f} | "
+                   f"{c['rss_mb']:.0f} | {fmt(c['cpu_pct'], 'd')} | {c['load']} |")
+    if "cpu" in y:  # process time of the timed Yade steps (less sensitive to the shared machine)
+        ymd += ["", "Yade's timed steps took %.1f s wall clock and %.1f s CPU (process time): %.1f us/particle-step "
+                "of CPU time." % (yloop, float(y["cpu"]), 1e6 * float(y["cpu"]) / (yn * ysteps))]
+    open(os.path.join(res, "yade.md"), "w").write("\n".join(ymd) + "\n")
+    print()
+    print("\n".join(ymd))
+    for c in comp:
+        if c["code"] == "iDEM" and c["method"] in ("fast", "exact"):
+            print(f"target: Yade / iDEM {c['method']} = {c['yade_over_this_ps']:.1f}x per particle-step, "
+                  f"{c['yade_over_this_contact']:.1f}x per contact (target >= 20x): "
+                  f"{'met' if c['yade_over_this_ps'] >= 20 else 'MISSED'}")
 sys.exit(1 if (strict and not ok) else 0)
