@@ -7,8 +7,10 @@
 #
 # OUTDIR (default ./output beside this script) gets one folder per shape (cfd/, dem/, results/)
 # and analysis/. NAME VALUE pairs override variables of dem/in.suffusion (e.g. TEND 1.0).
-# Environment: SHAPES ("sphere polyhedron"), SCALE (mini | medium | paper; only mini is tested),
-# AR (1.0, aspect ratio of the polyhedra), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
+# Environment: SHAPES ("sphere polyhedron"; tokens sphere, polyhedron (aspect ratio AR, folder
+# polyhedron) and polyhedron:X (aspect ratio X, folder poly_arX), e.g. "sphere polyhedron:0.5
+# polyhedron:2.0": several aspect ratios in one run), SCALE (mini | medium | paper; only mini is
+# tested), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
 # cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
@@ -59,9 +61,42 @@ stage_time() {  # stage_time TIMINGFILE N: wall seconds of stage N
                  END {if (s && e) printf "%.0f", e - s; else printf "?"}' "$1"
 }
 
-for shape in $SHAPES; do
-  case "$shape" in sphere|polyhedron) ;; *) echo "suffusion: shape must be sphere or polyhedron (got '$shape')" >&2; exit 2 ;; esac
-  d="$out/$shape"; rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
+# SHAPES tokens -> folder names (checked before anything runs): sphere, polyhedron (aspect ratio
+# AR), polyhedron:X (aspect ratio X, folder poly_arX)
+dirs=()
+for tok in $SHAPES; do
+  case "$tok" in
+    sphere|polyhedron) dirs+=("$tok") ;;
+    polyhedron:*) x="${tok#polyhedron:}"
+      [[ "$x" =~ ^[0-9]*\.?[0-9]+$ ]] && awk -v a="$x" 'BEGIN {exit !(a > 0)}' \
+        || { echo "suffusion: polyhedron:X needs a positive aspect ratio X (got '$tok')" >&2; exit 2; }
+      dirs+=("poly_ar$x") ;;
+    *) echo "suffusion: shape must be sphere, polyhedron or polyhedron:AR (got '$tok')" >&2; exit 2 ;;
+  esac
+done
+[[ ${#dirs[@]} -gt 0 ]] || { echo "suffusion: SHAPES is empty" >&2; exit 2; }
+[[ "$(printf '%s\n' "${dirs[@]}" | sort | uniq -d)" == "" ]] || { echo "suffusion: a shape appears twice in SHAPES ('$SHAPES')" >&2; exit 2; }
+
+# the run's stamp for the reports (analysis/shapes.md): when, what, where, with which programs
+t_run=$(date +%s)
+{
+  echo "date (UTC): $(date -u '+%Y-%m-%d %H:%M:%S')"
+  echo "command: SHAPES=\"$SHAPES\" SCALE=$SCALE AR=$AR NP=$NP NP_CFD=${NP_CFD:-1} bash cases/suffusion/run.sh $out $*"
+  echo "repository: $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')$( [[ -n "$(git --no-optional-locks -C "$here" status --porcelain -- . 2>/dev/null)" ]] && echo ' (cases/suffusion with local changes)')"
+  echo "liggghts-idem: $(command -v "$exe" || echo "$exe")"
+  echo "idem-run: $idemrun"
+  echo "idemFoam: ${IDEMFOAM:-$(command -v idemFoam || echo '?')}"
+  echo "machine: $(uname -a); nproc $(nproc)"
+  echo "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+} > "$out/run_info.txt"
+
+for tok in $SHAPES; do
+  # shape: the DEM's SHAPE (sphere | polyhedron), ar: its aspect ratio, name: its folder
+  case "$tok" in
+    polyhedron:*) shape=polyhedron; ar="${tok#polyhedron:}"; name="poly_ar$ar" ;;
+    *) shape="$tok"; ar="$AR"; name="$tok" ;;
+  esac
+  d="$out/$name"; rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
   cp -r "$here/cfd" "$d/cfd"
   # fluid column and times of this scale
   cat > "$d/cfd/system/meshDims" <<EOF
@@ -80,9 +115,9 @@ EOF
   split=0; [[ "$shape" == sphere || "${SPLIT_POLY:-1}" == 1 ]] && split=1
   # the DEM input that idem-run starts: this run's variables, then the scene
   {
-    echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$AR)"
+    echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$ar)"
     echo "variable SHAPE index $shape"
-    echo "variable AR index $AR"
+    echo "variable AR index $ar"
     echo "variable CASE index $here/dem"
     echo "variable OUT index $d/results"
     for ((i = 0; i < ${#vars[@]}; i += 2)); do echo "variable ${vars[i]} index ${vars[i+1]}"; done
@@ -98,7 +133,7 @@ EOF
       (cd "$d/dem" && "${launch[@]}" "$exe" -in in.liggghts -var FROM $s -var TO $s \
          -log "$d/dem/log.stage$s" > "$d/dem/screen.stage$s" 2>&1) \
         || { tail -20 "$d/dem/screen.stage$s"; echo "suffusion: stage $s failed for $shape (log: $d/dem/screen.stage$s)" >&2; exit 1; }
-      grep "^STAGE$s" "$d/dem/screen.stage$s"
+      grep "^STAGE$s" "$d/dem/screen.stage$s" | sed "s/^STAGE$s $shape:/STAGE$s $name:/"
     done
   fi
   bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "$d" > "$d/idem-run.txt" 2>&1 \
@@ -111,9 +146,12 @@ EOF
   summary="$(grep -a '^SUMMARY' "$d/dem/log.liggghts" || true)"
   [[ -n "$summary" ]] || { echo "suffusion: no SUMMARY line in $d/dem/log.liggghts" >&2; exit 1; }
   t="$d/results/timing.txt"
+  # poly_arX: the DEM prints its SHAPE (polyhedron); the line names the folder and the aspect ratio
+  [[ "$name" == "$shape" ]] || summary="${summary/#SUMMARY $shape:/SUMMARY $name (polyhedron AR $ar):}"
   echo "$summary wall_time=$(( $(date +%s) - start )) s (stage 1 $(stage_time "$t" 1) s, stage 2 $(stage_time "$t" 2) s, stage 3 $(stage_time "$t" 3) s)"
 done
-/usr/bin/python3 "$here/analysis/suffusion_analysis.py" "$out" --shapes $SHAPES
+echo "load average at the end of the runs: $(cut -d' ' -f1-3 /proc/loadavg); wall time of the runs: $(( $(date +%s) - t_run )) s" >> "$out/run_info.txt"
+/usr/bin/python3 "$here/analysis/suffusion_analysis.py" "$out" --shapes "${dirs[@]}"
 # where the time went, and the paper scale's cost estimated from it (analysis/cost.md)
-/usr/bin/python3 "$here/analysis/cost.py" "$out" --quiet --shapes $SHAPES \
+/usr/bin/python3 "$here/analysis/cost.py" "$out" --quiet --shapes "${dirs[@]}" \
   || echo "suffusion: the cost report failed (cases/suffusion/analysis/cost.py $out)" >&2

@@ -120,8 +120,11 @@ PAPER = dict(ncoarse=1500, dt=4e-7, t_end=12.0, cfd_dt=2e-4, t_stage12=4 * 0.15 
 
 def main():
     out = sys.argv[1]
+    # shapes: run.sh's SHAPES tokens or folder names (polyhedron:X is the folder poly_arX)
     shapes = [a for a in sys.argv[sys.argv.index("--shapes") + 1:] if not a.startswith("--")] if "--shapes" in sys.argv else \
-        [s for s in ("sphere", "polyhedron") if os.path.isdir(os.path.join(out, s))]
+        [s for s in ["sphere", "polyhedron"] + sorted(os.path.basename(p) for p in glob.glob(os.path.join(out, "poly_ar*")))
+         if os.path.isdir(os.path.join(out, s))]
+    shapes = ["poly_ar" + s.split(":", 1)[1] if s.startswith("polyhedron:") else s for s in shapes]
     os.makedirs(os.path.join(out, "analysis"), exist_ok=True)
     load = open("/proc/loadavg").read().split()[:3]
     rows, md = [], ["# Cost of the suffusion run (cases/suffusion/analysis/cost.py)", "",

@@ -1,11 +1,20 @@
 #!/usr/bin/python3
 """Analysis of cases/suffusion runs, all shapes side by side (seed paper Figs. 11-26, Tables 4-5).
 
-    /usr/bin/python3 suffusion_analysis.py OUTDIR [--shapes sphere polyhedron]
+    /usr/bin/python3 suffusion_analysis.py OUTDIR [--shapes sphere polyhedron polyhedron:0.5 ...]
                      [--primary-fraction 0.5 | --primary-depth METRES]
 
-OUTDIR is the folder given to run.sh (one sub-folder per shape with results/). Writes into
+OUTDIR is the folder given to run.sh (one sub-folder per shape with results/; the shapes are
+run.sh's SHAPES tokens or folder names: polyhedron:X is the folder poly_arX). Every shape is its
+own column, line or bar; the sphere, when run, comes first (the reference). Writes into
 OUTDIR/analysis/:
+  shapes.md, shapes.csv           all shapes side by side, the paper's values beside them where
+                                  it gives them (PAPER below): porosity, skeleton height, fines
+                                  per zone, permeable and outflow shares, mean fine height, plate
+                                  force, wall time per stage; with the run's stamp (run_info.txt);
+  shapes_fig12.png                Fig. 12 for all shapes (sphere in black), the paper's final
+                                  values (t = 12 s) marked, and the end values against the
+                                  aspect ratio with the paper's (cf. Fig. 14);
   fig12_permeable_fines.csv/.png  cumulative permeable fines (fines below the top filter)
                                   against time since the start of stage 3, as counts and as a
                                   percentage of all fines inserted by the end (Fig. 12);
@@ -14,7 +23,8 @@ OUTDIR/analysis/:
                                   filter down to the primary depth), weak clogging and loss zone
                                   (from there to the bottom filter), out of the bottom filter;
                                   with the mean height of the fines left in the skeleton (Fig. 15)
-                                  and the skeleton's porosity and height;
+                                  and the skeleton's porosity and height; the paper's share of a
+                                  zone and porosity (paper_percent, paper_porosity) where given;
   fig16_grading.csv/.png          grading curve of the fines in each zone (mass fraction finer
                                   than each size, equivalent-volume diameters) against the inlet
                                   grading, i.e. all fines inserted (Fig. 16);
@@ -48,7 +58,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../
 import foamfields  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from suffusion_io import read_dump, read_timeseries, read_vars  # noqa: E402
+from suffusion_io import read_dump, read_timeseries, read_vars, shape_dir, shape_info  # noqa: E402
 import force_network  # noqa: E402
 import pore_sections  # noqa: E402
 
@@ -56,6 +66,49 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ZONES = ["above top filter", "primary clogging zone", "weak clogging and loss zone", "out of bottom"]
+
+# The seed paper's values (t = 12 s, an 80 mm skeleton; section 3.2.2, Figs. 10-14), by shape:
+# ("sphere", None) or ("polyhedron", AR). Initial porosities "0.394, 0.367, 0.358, 0.381, 0.345
+# and 0.343 in order" (sphere, AR 0.5, 0.75, 1.0, 1.5, 2.0); spheres: 37.89 % of the fines above
+# the top filter (permeable 62.11 %), 11.05 % "traverse the clogging zone" (the weak clogging and
+# loss zone), 6.48 % out of the bottom filter; permeable 30.55 % (AR 0.5) and 28.68 % (AR 2.0),
+# i.e. 69.45 % and 71.32 % above the filter; AR 2.0: no outflow; polyhedra: at most 1.95 % in the
+# weak clogging and loss zone ("for all cases"; a bound, written "<= 1.95"). Keys: porosity,
+# height_m, and percent of the inserted fines: above, weak, out, permeable.
+PAPER = {
+    ("sphere", None): dict(porosity=0.394, above=37.89, weak=11.05, out=6.48, permeable=62.11),
+    ("polyhedron", 0.5): dict(porosity=0.367, above=69.45, permeable=30.55),
+    ("polyhedron", 0.75): dict(porosity=0.358),
+    ("polyhedron", 1.0): dict(porosity=0.381),
+    ("polyhedron", 1.5): dict(porosity=0.345),
+    ("polyhedron", 2.0): dict(porosity=0.343, above=71.32, permeable=28.68, out=0.0),
+}
+PAPER_HEIGHT_M = 0.080          # "stabilized at 80 mm after consolidation" (all shapes)
+PAPER_POLY_WEAK_MAX = 1.95      # "only 1.95 % for all cases with polyhedral particles"
+
+
+def paper_values(kind, ar):
+    """The paper's values for one shape: a dict of numbers, plus 'weak_max' for polyhedra."""
+    v = dict(PAPER.get((kind, None if kind == "sphere" else round(ar, 6)), {}))
+    v["height_m"] = PAPER_HEIGHT_M
+    if kind == "polyhedron" and "weak" not in v:
+        v["weak_max"] = PAPER_POLY_WEAK_MAX
+    return v
+
+
+def paper_zone_percent(pv, zone):
+    """The paper's share of one zone as text for the CSV ('' where it gives none)."""
+    key = {"above top filter": "above", "weak clogging and loss zone": "weak", "out of bottom": "out"}.get(zone)
+    if key and key in pv:
+        return "%.2f" % pv[key]
+    if key == "weak" and "weak_max" in pv:
+        return "<=%.2f" % pv["weak_max"]
+    return ""
+
+
+def shape_label(name, kind, ar):
+    """Legend text: the folder name, with the aspect ratio where the name does not carry it."""
+    return name if kind == "sphere" or name.startswith("poly_ar") else "%s (AR %g)" % (name, ar)
 
 
 def equivalent_diameter(d):
@@ -102,6 +155,184 @@ def grading(diameters, masks):
     return out
 
 
+def _stage_walls(res):
+    """Wall seconds of stages 1-3 from results/timing.txt (nan where missing)."""
+    t = {}
+    path = os.path.join(res, "timing.txt")
+    if os.path.exists(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) == 2:
+                t[w[0]] = float(w[1])
+    return [t.get("stage%d_end" % k, float("nan")) - t.get("stage%d_start" % k, float("nan")) for k in (1, 2, 3)]
+
+
+def _log_facts(dem):
+    """Bounding ratio BR1, servo extensions and box raises from the stage logs (run.sh's split
+    stages; the one log of idem-run with SPLIT_POLY=0)."""
+    br, ext, box = float("nan"), 0, 0
+    split = os.path.exists(os.path.join(dem, "log.stage1"))
+    for name in ("log.stage1", "log.stage2") if split else ("log.liggghts",):
+        path = os.path.join(dem, name)
+        if not os.path.exists(path):
+            continue
+        for line in open(path, errors="replace"):
+            w = line.split()
+            if len(w) == 4 and w[:3] == ["variable", "BR1", "equal"]:
+                try:
+                    br = float(w[3])
+                except ValueError:
+                    pass
+            elif line.startswith("servo: the plate has not reached the packing"):
+                ext += 1
+            elif line.startswith("stage 1: layer") and "box top raised" in line:
+                box += 1
+    return br, ext, box
+
+
+def side_by_side(outdir, adir, shapes, info, zones, series, a):
+    """shapes.md / shapes.csv (all shapes side by side, the paper beside, sphere first) and
+    shapes_fig12.png (Fig. 12 of all shapes with the paper's final values; cf. Fig. 14)."""
+    rows = []      # (quantity, {shape: (value text, paper text)})
+    facts = {}
+    for s in shapes:
+        zs, inf = zones[s], info[s]
+        walls = _stage_walls(os.path.join(outdir, s, "results"))
+        br, ext, box = _log_facts(os.path.join(outdir, s, "dem"))
+        n = max(zs["inserted"], 1)
+        pct = [100.0 * c / n for c in zs["counts"]]
+        facts[s] = dict(walls=walls, br=br, ext=ext, box=box, pct=pct,
+                        permeable=100.0 * series[s]["permeable"][-1] / n, coarse=int(series[s]["coarse"][-1]))
+    ref = "sphere" if "sphere" in shapes else None
+
+    def fmt(x, f):
+        return "" if x is None or (isinstance(x, float) and np.isnan(x)) else f % x
+
+    def add(quantity, value, paper=None, where="md csv"):
+        """One quantity: value(shape), paper(shape) as text; where: in the table (md), the CSV or both."""
+        rows.append((quantity, {s: (value(s), paper(s) if paper else "") for s in shapes}, where))
+
+    P = lambda s, k, f="%.2f": fmt(info[s]["paper"].get(k), f)   # noqa: E731
+    add("shape", lambda s: info[s]["kind"])
+    add("aspect ratio", lambda s: "" if info[s]["ar"] is None else "%g" % info[s]["ar"])
+    add("bounding / equivalent radius (BR1)", lambda s: "1" if info[s]["kind"] == "sphere" else fmt(facts[s]["br"], "%.3f"))
+    add("porosity after consolidation", lambda s: "%.4f" % zones[s]["porosity"], lambda s: P(s, "porosity", "%.3f"))
+    if ref:
+        add("porosity / sphere's", lambda s: "%.3f" % (zones[s]["porosity"] / zones[ref]["porosity"]),
+            lambda s: fmt(info[s]["paper"].get("porosity", float("nan")) / info[ref]["paper"]["porosity"], "%.3f"))
+    add("skeleton height [mm]", lambda s: "%.2f" % (1e3 * zones[s]["ztop"]), lambda s: "%.0f" % (1e3 * info[s]["paper"]["height_m"]))
+    add("top plate force, end of stage 2 [N] (target %.2f)" % (1e5 * np.pi * 0.025 ** 2), lambda s: fmt(info[s]["fend"], "%.2f"))
+    add("plate speed, end of stage 2 [mm/s]", lambda s: fmt(-1e3 * info[s]["vend"], "%.1f"))
+    add("servo extensions (stages 1-2) / box raises (stage 1)", lambda s: "%d / %d" % (facts[s]["ext"], facts[s]["box"]), where="md")
+    add("servo extensions (stages 1-2)", lambda s: "%d" % facts[s]["ext"], where="csv")
+    add("box raises (stage 1)", lambda s: "%d" % facts[s]["box"], where="csv")
+    add("coarse grains", lambda s: "%d" % facts[s]["coarse"])
+    add("fines inserted", lambda s: "%d" % zones[s]["inserted"])
+    for k, zname in enumerate(ZONES):
+        add("%s [fines (%% of inserted)]" % zname, lambda s, k=k: "%d (%.1f %%)" % (zones[s]["counts"][k], facts[s]["pct"][k]),
+            lambda s, z=zname: (paper_zone_percent(info[s]["paper"], z) + " %") if paper_zone_percent(info[s]["paper"], z) else "",
+            where="md")
+        add("%s [fines]" % zname, lambda s, k=k: "%d" % zones[s]["counts"][k], where="csv")
+        add("%s [%% of inserted]" % zname, lambda s, k=k: "%.2f" % facts[s]["pct"][k],
+            lambda s, z=zname: paper_zone_percent(info[s]["paper"], z), where="csv")
+    add("permeable fines at the end [% of inserted] (Fig. 12)", lambda s: "%.1f" % facts[s]["permeable"], lambda s: P(s, "permeable"))
+    if ref:
+        add("permeable / sphere's", lambda s: "%.3f" % (facts[s]["permeable"] / max(facts[ref]["permeable"], 1e-12)),
+            lambda s: fmt(info[s]["paper"].get("permeable", float("nan")) / info[ref]["paper"]["permeable"], "%.3f"))
+    add("outflow (out of the bottom filter) [% of inserted]", lambda s: "%.1f" % facts[s]["pct"][3], lambda s: P(s, "out"))
+    add("lost fines (must be 0)", lambda s: "%d" % zones[s]["lost"])
+    add("mean height of the fines in the skeleton [mm] (Fig. 15)", lambda s: fmt(1e3 * zones[s]["mean_z"], "%.2f"))
+    add("same / skeleton height", lambda s: fmt(zones[s]["mean_z"] / zones[s]["ztop"], "%.3f"))
+    add("wall time stage 1 / 2 / 3 [s]", lambda s: "%.0f / %.0f / %.0f" % tuple(facts[s]["walls"]), where="md")
+    for k in range(3):
+        add("wall time stage %d [s]" % (k + 1), lambda s, k=k: "%.1f" % facts[s]["walls"][k], where="csv")
+    add("wall time, stages 1-3 [s]", lambda s: "%.0f" % sum(facts[s]["walls"]))
+
+    with open(os.path.join(adir, "shapes.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["quantity"] + [c for s in shapes for c in (s, s + "_paper")])
+        for q, cells, where in rows:
+            if "csv" in where:
+                w.writerow([q] + [c for s in shapes for c in cells[s]])
+    zone_txt = ("upper %.3g m" % a.primary_depth) if a.primary_depth is not None else \
+        ("upper %.0f %% of the skeleton" % (100 * a.primary_fraction))
+    md = ["# Suffusion scene, all shapes side by side (cases/suffusion/analysis/suffusion_analysis.py)", ""]
+    stamp = os.path.join(outdir, "run_info.txt")
+    if os.path.exists(stamp):
+        md += ["Run (OUTDIR/run_info.txt, written by run.sh):", "", "```"] + open(stamp).read().rstrip().splitlines() + ["```", ""]
+    md += ["Sphere first: the reference. Under each quantity the paper's value (seed paper, section 3.2.2,",
+           "t = 12 s, an 80 mm skeleton and 5 % fines) where it gives one; blank where it does not. The",
+           "primary clogging zone is the %s (the paper gives no heights); the paper's" % zone_txt,
+           "\"<= 1.95 %\" is its bound for the weak clogging and loss zone of all polyhedral cases.", "",
+           "| quantity | " + " | ".join(info[s]["label"] for s in shapes) + " |",
+           "|---|" + "---|" * len(shapes)]
+    for q, cells, where in rows:
+        if "md" not in where:
+            continue
+        md.append("| %s | %s |" % (q, " | ".join(cells[s][0] for s in shapes)))
+        if any(cells[s][1] for s in shapes):
+            md.append("| &nbsp;&nbsp;paper | %s |" % " | ".join(cells[s][1] for s in shapes))
+    open(os.path.join(adir, "shapes.md"), "w").write("\n".join(md) + "\n")
+
+    # Fig. 12 of all shapes, and the end values per shape against the paper's (cf. Fig. 14)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw=dict(width_ratios=[1.3, 1]))
+    colours = {}
+    k = 0
+    for s in shapes:
+        if s == ref:
+            colours[s] = "k"
+        else:
+            colours[s] = "C%d" % k
+            k += 1
+    tmax = max(float(series[s]["t"][-1]) for s in shapes)
+    for s in shapes:
+        ts, n = series[s], max(zones[s]["inserted"], 1)
+        ax1.plot(ts["t"], 100.0 * ts["permeable"] / n, color=colours[s], lw=2.2 if s == ref else 1.4,
+                 label=info[s]["label"] + (" (reference)" if s == ref else ""))
+        pp = info[s]["paper"].get("permeable")
+        if pp is not None:
+            ax1.plot([tmax * 1.03], [pp], marker="s", color=colours[s], ms=7, clip_on=False)
+    paper_txt = ["%s %.1f %%" % (info[s]["label"], info[s]["paper"]["permeable"]) for s in shapes if "permeable" in info[s]["paper"]]
+    if paper_txt:
+        ax1.text(0.92, 0.52, "paper, t = 12 s:\n" + "\n".join(paper_txt), transform=ax1.transAxes,
+                 ha="right", va="top", fontsize=7)
+    ax1.set_xlabel("time since the start of the coupled stage [s]")
+    ax1.set_ylabel("cumulative permeable fines [% of inserted]")
+    ax1.set_title("Fines below the top filter, all shapes (cf. paper Fig. 12;\n"
+                  "squares: the paper's final values at t = 12 s)", fontsize=9)
+    ax1.set_ylim(0, 105)
+    ax1.grid(alpha=0.3)
+    ax1.legend(fontsize=7, loc="upper left")
+    x = np.arange(len(shapes))
+    mini_perm = [facts[s]["permeable"] for s in shapes]
+    mini_weak = [facts[s]["pct"][2] for s in shapes]
+    mini_out = [facts[s]["pct"][3] for s in shapes]
+    ax2.plot(x, mini_perm, "o-", color="C0", label="permeable, this run")
+    ax2.plot(x, mini_weak, "o-", color="C1", label="weak clogging and loss zone, this run")
+    ax2.plot(x, mini_out, "o-", color="C2", label="out of the bottom, this run")
+    for key, c, lab in (("permeable", "C0", "permeable, paper"), ("weak", "C1", "weak zone, paper"), ("out", "C2", "out, paper")):
+        pts = [(i, info[s]["paper"][key]) for i, s in enumerate(shapes) if key in info[s]["paper"]]
+        if pts:
+            ax2.plot([p[0] for p in pts], [p[1] for p in pts], "s", mfc="none", color=c, ms=8, label=lab)
+    poly = [i for i, s in enumerate(shapes) if "weak_max" in info[s]["paper"]]
+    if poly:
+        ax2.plot([min(poly) - 0.3, max(poly) + 0.3], [PAPER_POLY_WEAK_MAX] * 2, ":", color="C1",
+                 label="paper: weak zone <= %.2f %% (polyhedra)" % PAPER_POLY_WEAK_MAX)
+    if ref:
+        ax2.axhline(facts[ref]["permeable"], color="k", lw=0.8, ls="--", label="sphere (reference), permeable")
+    ax2.set_xticks(x)
+    ax2.set_xticklabels([info[s]["label"].replace(" (", "\n(") for s in shapes], fontsize=8)
+    ax2.set_ylabel("fines at the end [% of inserted]")
+    ax2.set_ylim(-3, 105)
+    ax2.set_title("End values per shape (cf. paper Fig. 14)", fontsize=9)
+    ax2.grid(alpha=0.3)
+    ax2.legend(fontsize=6.5, loc="center right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(adir, "shapes_fig12.png"), dpi=120)
+    plt.close(fig)
+    print("side by side: %s, %s, %s" % tuple(os.path.join(adir, f) for f in ("shapes.md", "shapes.csv", "shapes_fig12.png")))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
@@ -117,15 +348,19 @@ def main():
     pore_sections.add_arguments(ap)
     a = ap.parse_args()
 
-    shapes = [s for s in a.shapes if os.path.isdir(os.path.join(a.outdir, s, "results"))]
+    shapes = [shape_dir(s) for s in a.shapes]
+    shapes = [s for s in shapes if s == "sphere"] + [s for s in shapes if s != "sphere"]  # the reference first
+    shapes = [s for s in dict.fromkeys(shapes) if os.path.isdir(os.path.join(a.outdir, s, "results"))]
     if not shapes:
         sys.exit("suffusion_analysis: no OUTDIR/<shape>/results for %s in %s" % (a.shapes, a.outdir))
     adir = os.path.join(a.outdir, "analysis")
     os.makedirs(adir, exist_ok=True)
 
-    series, zones, gradings = {}, {}, {}
+    series, zones, gradings, info = {}, {}, {}, {}
     for s in shapes:
         res = os.path.join(a.outdir, s, "results")
+        kind, ar = shape_info(a.outdir, s)
+        info[s] = dict(kind=kind, ar=ar, paper=paper_values(kind, ar), label=shape_label(s, kind, ar))
         v = read_vars(os.path.join(res, "stage2.vars"))
         ztop, porosity = v["zPlate"], v["POROSITY"]
         ts = read_timeseries(os.path.join(res, "fines_timeseries.csv"))
@@ -141,6 +376,7 @@ def main():
         inside = (z <= ztop) & (z >= 0.0)
         masks = [z > ztop, (z <= ztop) & (z > zp), (z <= zp) & (z >= 0.0), z < 0.0]
         gradings[s] = grading(deq, masks)
+        info[s].update(fend=v.get("FEND", float("nan")), vend=v.get("VEND", float("nan")))
         zones[s] = dict(counts=counts, inserted=inserted, ztop=ztop, zp=zp, porosity=porosity,
                         lost=int(ts["lost"][-1]), mean_z=float(np.mean(z[inside])) if inside.any() else float("nan"),
                         mean_d=float(np.mean(deq)) if len(deq) else float("nan"))
@@ -171,13 +407,15 @@ def main():
     with open(os.path.join(adir, "zones.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["shape", "zone", "z_low_m", "z_high_m", "count", "percent_of_inserted",
-                    "inserted", "mean_z_in_skeleton_m", "skeleton_height_m", "porosity"])
+                    "inserted", "mean_z_in_skeleton_m", "skeleton_height_m", "porosity",
+                    "paper_percent", "paper_porosity"])
         for s in shapes:
-            zs = zones[s]
+            zs, pv = zones[s], info[s]["paper"]
             bounds = [(zs["ztop"], float("inf")), (zs["zp"], zs["ztop"]), (0.0, zs["zp"]), (float("-inf"), 0.0)]
             for name, (lo, hi), c in zip(ZONES, bounds, zs["counts"]):
                 w.writerow([s, name, "%.6g" % lo, "%.6g" % hi, c, "%.3f" % (100.0 * c / max(zs["inserted"], 1)),
-                            zs["inserted"], "%.6g" % zs["mean_z"], "%.6g" % zs["ztop"], "%.4f" % zs["porosity"]])
+                            zs["inserted"], "%.6g" % zs["mean_z"], "%.6g" % zs["ztop"], "%.4f" % zs["porosity"],
+                            paper_zone_percent(pv, name), "%.3f" % pv["porosity"] if "porosity" in pv else ""])
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.8 / len(shapes)
     x = np.arange(len(ZONES))
@@ -278,6 +516,7 @@ def main():
                                                                        100.0 * final_perm / max(zs["inserted"], 1)))
     force_network.print_summary(fn_summary, adir)
     pore_sections.print_summary(ps_summary, adir)
+    side_by_side(a.outdir, adir, shapes, info, zones, series, a)
 
 
 if __name__ == "__main__":

@@ -61,3 +61,27 @@ def stage3_snapshots(results):
         if m and os.path.exists(p):
             out.append(((int(m.group(1)) - v["S0"]) * v["DT3"], c, p))
     return sorted(out)
+
+
+def shape_dir(token):
+    """The folder of a SHAPES token of run.sh: sphere, polyhedron (aspect ratio AR) -> the same
+    name; polyhedron:X (aspect ratio X) -> poly_arX; anything else (a folder name) unchanged."""
+    return "poly_ar" + token.split(":", 1)[1] if token.startswith("polyhedron:") else token
+
+
+def shape_info(outdir, name):
+    """(kind, aspect ratio) of the shape folder OUTDIR/name from the DEM input run.sh wrote
+    (variable SHAPE / AR); kind 'sphere' or 'polyhedron', aspect ratio None for spheres.
+    Falls back on the folder name (sphere, polyhedron = AR 1.0, poly_arX)."""
+    v = {}
+    path = os.path.join(outdir, name, "dem", "in.liggghts")
+    if os.path.exists(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) >= 4 and w[0] == "variable" and w[2] == "index" and w[1] in ("SHAPE", "AR"):
+                v.setdefault(w[1], w[3])
+    kind = v.get("SHAPE", "polyhedron" if name.startswith("poly") else name)
+    if kind == "sphere":
+        return kind, None
+    ar = v.get("AR", name[len("poly_ar"):] if name.startswith("poly_ar") else "1.0")
+    return kind, float(ar)
