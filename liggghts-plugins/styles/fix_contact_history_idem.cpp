@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,8 @@
 using namespace LAMMPS_NS;
 
 namespace {
-constexpr int kInitialCapacity = 8;
+constexpr int kDefaultBlockSize = 4;
+constexpr long kChunkRecords = 512;  // records per chunk of the pool (about)
 }
 
 FixContactHistoryIdem::FixContactHistoryIdem(LAMMPS* lmp, int narg, char** arg)
@@ -23,88 +25,137 @@ FixContactHistoryIdem::FixContactHistoryIdem(LAMMPS* lmp, int narg, char** arg)
   if (narg != 4 && narg != 6)
     error->all(FLERR, "Illegal fix contacthistory/idem command: expected 'fix ID group "
                       "contacthistory/idem N [capacity C]' with N = history values per contact "
-                      "and C = initial contacts per atom (grows when needed)");
+                      "and C = contacts per block of an atom's records (more blocks when needed)");
   historySize_ = force->inumeric(FLERR, arg[3]);
   if (historySize_ < 1) error->all(FLERR, "fix contacthistory/idem: N must be >= 1");
-  capacity_ = kInitialCapacity;
+  blockSize_ = kDefaultBlockSize;
   if (narg == 6) {
     if (strcmp(arg[4], "capacity"))
       error->all(FLERR, "fix contacthistory/idem: unknown keyword; accepted: capacity C");
-    capacity_ = force->inumeric(FLERR, arg[5]);
-    if (capacity_ < 1) error->all(FLERR, "fix contacthistory/idem: capacity must be >= 1");
+    blockSize_ = force->inumeric(FLERR, arg[5]);
+    if (blockSize_ < 1) error->all(FLERR, "fix contacthistory/idem: capacity must be >= 1");
   }
+  while ((1 << slotBits_) < blockSize_) ++slotBits_;
+  slotMask_ = (1L << slotBits_) - 1;
+  // chunks of about kChunkRecords records, a power of two of blocks
+  while (chunkBits_ < 20 && (static_cast<long>(blockSize_) << (chunkBits_ + 1)) <= kChunkRecords) ++chunkBits_;
+  chunkMask_ = (1L << chunkBits_) - 1;
   create_attribute = 1;
   restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   atom->add_callback(1);
-  for (int i = 0; i < atom->nmax; ++i) npartner_[i] = 0;
-  comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
+  noteSize(std::max(blockSize_, 8));  // exchange buffer room for 8 contacts to begin with
 }
 
 FixContactHistoryIdem::~FixContactHistoryIdem() {
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 1);
   memory->destroy(npartner_);
-  memory->destroy(partner_);
-  memory->destroy(stamp_);
-  memory->destroy(values_);
+  memory->destroy(first_);
 }
 
-void FixContactHistoryIdem::grow_arrays(int nmax) {
-  memory->grow(npartner_, nmax, "contacthistory/idem:npartner");
-  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
-  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
-  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
-               "contacthistory/idem:values");
-  for (int i = nmax_; i < nmax; ++i) npartner_[i] = 0;
-  nmax_ = nmax;
-  ++generation_;
+// ---- the pool ----------------------------------------------------------------------------
+
+int FixContactHistoryIdem::allocBlock() {
+  if (freeHead_ >= 0) {
+    const int b = freeHead_;
+    freeHead_ = next_[b];
+    next_[b] = -1;
+    --freeBlocks_;
+    return b;
+  }
+  // A new block; a new chunk when the last is full (chunks never move: no record moves).
+  const int b = static_cast<int>(next_.size());
+  next_.push_back(-1);
+  if (static_cast<size_t>(b >> chunkBits_) == chunks_.size()) {
+    const size_t records = static_cast<size_t>(blockSize_) << chunkBits_;
+    Chunk chunk;
+    chunk.partner.reset(new tagint[records]);
+    chunk.stamp.reset(new int[records]);
+    chunk.values.reset(new double[records * historySize_]);
+    chunks_.push_back(std::move(chunk));
+  }
+  return b;
 }
 
-void FixContactHistoryIdem::growPartnerCapacity(int newCapacity) {
-  // Re-lay out the per-atom blocks with the larger stride (rare: the pack got denser).
-  const int oldCapacity = capacity_;
-  std::vector<tagint> p(partner_, partner_ + static_cast<size_t>(nmax_) * oldCapacity);
-  std::vector<int> s(stamp_, stamp_ + static_cast<size_t>(nmax_) * oldCapacity);
-  std::vector<double> v(values_, values_ + static_cast<size_t>(nmax_) * oldCapacity * historySize_);
-  capacity_ = newCapacity;
-  memory->destroy(partner_);
-  memory->destroy(stamp_);
-  memory->destroy(values_);
-  partner_ = nullptr;
-  stamp_ = nullptr;
-  values_ = nullptr;
-  const int nmax = nmax_;
-  memory->grow(partner_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:partner");
-  memory->grow(stamp_, static_cast<bigint>(nmax) * capacity_, "contacthistory/idem:stamp");
-  memory->grow(values_, static_cast<bigint>(nmax) * capacity_ * historySize_,
-               "contacthistory/idem:values");
-  for (int i = 0; i < nmax; ++i)
-    for (int k = 0; k < npartner_[i]; ++k) {
-      partner_[i * capacity_ + k] = p[i * oldCapacity + k];
-      stamp_[i * capacity_ + k] = s[i * oldCapacity + k];
-      std::copy_n(&v[(static_cast<size_t>(i) * oldCapacity + k) * historySize_], historySize_,
-                  &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_]);
-    }
-  comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + capacity_ * (2 + historySize_));
-  ++generation_;
+void FixContactHistoryIdem::appendBlock(int i) {
+  const int b = allocBlock();
+  if (first_[i] < 0) {
+    first_[i] = b;
+    slotsInUse_ = std::max(slotsInUse_, i + 1);
+    return;
+  }
+  int tail = first_[i];
+  while (next_[tail] >= 0) tail = next_[tail];
+  next_[tail] = b;
+}
+
+void FixContactHistoryIdem::trimChain(int i, int keep) {
+  int blocks = (keep + blockSize_ - 1) / blockSize_;
+  int* link = &first_[i];
+  while (*link >= 0 && blocks > 0) {
+    link = &next_[*link];
+    --blocks;
+  }
+  int b = *link;
+  *link = -1;
+  while (b >= 0) {  // free the rest of the chain
+    const int following = next_[b];
+    next_[b] = freeHead_;
+    freeHead_ = b;
+    ++freeBlocks_;
+    b = following;
+  }
+}
+
+int FixContactHistoryIdem::chainCapacity(int i) const {
+  int capacity = 0;
+  for (int b = first_[i]; b >= 0; b = next_[b]) capacity += blockSize_;
+  return capacity;
+}
+
+long FixContactHistoryIdem::slot(int i, int k) const {
+  int b = first_[i];
+  for (int skip = k / blockSize_; skip > 0; --skip) b = next_[b];
+  return recordOf(b, k % blockSize_);
+}
+
+void FixContactHistoryIdem::noteSize(int n) {
+  if (n <= mostPartners_) return;
+  mostPartners_ = n;
+  comm->maxexchange_fix = std::max(comm->maxexchange_fix, 1 + n * (1 + historySize_));
+}
+
+// ---- records -----------------------------------------------------------------------------
+
+void FixContactHistoryIdem::reserveOne(int i) {
+  if (npartner_[i] == chainCapacity(i)) appendBlock(i);
 }
 
 long FixContactHistoryIdem::recordIndex(int i, tagint partner, bool create) {
-  const long first = static_cast<long>(i) * capacity_;
-  const tagint* p = &partner_[first];
-  for (int k = 0; k < npartner_[i]; ++k)
-    if (p[k] == partner) {
-      stamp_[first + k] = sweep_;
-      return first + k;
-    }
+  const int n = npartner_[i];
+  int k = 0;
+  for (int b = first_[i]; k < n; b = next_[b]) {
+    const Chunk& chunk = chunks_[b >> chunkBits_];
+    const long at = (b & chunkMask_) * blockSize_;
+    const int m = std::min(blockSize_, n - k);
+    for (int s = 0; s < m; ++s)
+      if (chunk.partner[at + s] == partner) {
+        chunk.stamp[at + s] = sweep_;
+        return recordOf(b, s);
+      }
+    k += m;
+  }
   if (!create) return -1;
-  if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
-  const long index = static_cast<long>(i) * capacity_ + npartner_[i]++;
-  partner_[index] = partner;
-  stamp_[index] = sweep_;
-  std::fill_n(&values_[index * historySize_], historySize_, 0.0);
+  // A new record goes after the last one; a new block never moves the others.
+  if (n == chainCapacity(i)) appendBlock(i);
+  const long index = slot(i, n);
+  npartner_[i] = n + 1;
+  noteSize(n + 1);
+  partnerAt(index) = partner;
+  stampAt(index) = sweep_;
+  std::fill_n(valuesAt(index), historySize_, 0.0);
   return index;
 }
 
@@ -117,57 +168,110 @@ template <class Keep>
 void FixContactHistoryIdem::compact(Keep keep) {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
-    int kept = 0;
-    for (int k = 0; k < npartner_[i]; ++k) {
-      const size_t from = static_cast<size_t>(i) * capacity_ + k;
-      if (!keep(from)) continue;
-      const size_t to = static_cast<size_t>(i) * capacity_ + kept;
-      if (to != from) {
-        partner_[to] = partner_[from];
-        stamp_[to] = stamp_[from];
-        std::copy_n(&values_[from * historySize_], historySize_, &values_[to * historySize_]);
-      }
-      ++kept;
+    const int n = npartner_[i];
+    if (n == 0) {
+      if (first_[i] >= 0) trimChain(i, 0);  // an empty block reserved for a record not made
+      continue;
     }
-    if (kept != npartner_[i]) ++generation_;
-    npartner_[i] = kept;
+    int kept = 0;
+    int rb = first_[i], rk = 0;  // read position: block, slot in the block
+    int wb = rb, wk = 0;         // write position
+    for (int k = 0; k < n; ++k) {
+      const long from = recordOf(rb, rk);
+      if (keep(from)) {
+        const long to = recordOf(wb, wk);
+        if (to != from) {
+          partnerAt(to) = partnerAt(from);
+          stampAt(to) = stampAt(from);
+          std::copy_n(valuesAt(from), historySize_, valuesAt(to));
+        }
+        ++kept;
+        if (++wk == blockSize_ && kept < n) {
+          wb = next_[wb];
+          wk = 0;
+        }
+      }
+      if (++rk == blockSize_ && k + 1 < n) {
+        rb = next_[rb];
+        rk = 0;
+      }
+    }
+    // rb is the block of the last record: blocks after it were reserved and not used
+    if (kept != n) {
+      ++generation_;
+      npartner_[i] = kept;
+      trimChain(i, kept);  // the blocks the erased records leave empty
+    } else if (next_[rb] >= 0) {
+      trimChain(i, kept);
+    }
   }
+  // Slots at or beyond nlocal hold no atom of this rank (ghosts, atoms that left or were
+  // copied elsewhere): their chains are garbage.
+  for (int j = nlocal; j < slotsInUse_; ++j) {
+    npartner_[j] = 0;
+    if (first_[j] >= 0) trimChain(j, 0);
+  }
+  slotsInUse_ = std::min(slotsInUse_, nlocal);
 }
 
 void FixContactHistoryIdem::endSweep() {
-  compact([this](size_t r) { return stamp_[r] == sweep_; });
+  compact([this](long r) { return stampAt(r) == sweep_; });
 }
 
 void FixContactHistoryIdem::dropStale() {
-  compact([this](size_t r) {
-    const double* v = &values_[r * historySize_];
-    return stamp_[r] == sweep_ && std::any_of(v, v + historySize_, [](double x) { return x != 0.0; });
+  compact([this](long r) {
+    const double* v = valuesAt(r);
+    return stampAt(r) == sweep_ && std::any_of(v, v + historySize_, [](double x) { return x != 0.0; });
   });
+  ++generation_;
+}
+
+// ---- per-atom callbacks ------------------------------------------------------------------
+
+void FixContactHistoryIdem::grow_arrays(int nmax) {
+  memory->grow(npartner_, nmax, "contacthistory/idem:npartner");
+  memory->grow(first_, nmax, "contacthistory/idem:first");
+  for (int i = nmax_; i < nmax; ++i) {
+    npartner_[i] = 0;
+    first_[i] = -1;
+  }
+  nmax_ = nmax;
   ++generation_;
 }
 
 void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
   ++generation_;
-  npartner_[j] = npartner_[i];
-  std::copy_n(&partner_[static_cast<size_t>(i) * capacity_], npartner_[i],
-              &partner_[static_cast<size_t>(j) * capacity_]);
-  std::copy_n(&stamp_[static_cast<size_t>(i) * capacity_], npartner_[i],
-              &stamp_[static_cast<size_t>(j) * capacity_]);
-  std::copy_n(&values_[static_cast<size_t>(i) * capacity_ * historySize_],
-              npartner_[i] * historySize_, &values_[static_cast<size_t>(j) * capacity_ * historySize_]);
+  if (i == j) return;
+  // j gets its own copy and i keeps its records (LIGGGHTS's replicate copies atoms); a slot
+  // that only served as a source is reclaimed by the next compaction once it is beyond nlocal.
+  const int n = npartner_[i];
+  trimChain(j, 0);
+  npartner_[j] = 0;
+  if (n == 0) return;
+  while (chainCapacity(j) < n) appendBlock(j);
+  npartner_[j] = n;
+  for (int k = 0; k < n; ++k) {
+    const long from = slot(i, k), to = slot(j, k);
+    partnerAt(to) = partnerAt(from);
+    stampAt(to) = stampAt(from);
+    std::copy_n(valuesAt(from), historySize_, valuesAt(to));
+  }
 }
 
 void FixContactHistoryIdem::set_arrays(int i) {
+  trimChain(i, 0);
   npartner_[i] = 0;
   ++generation_;
 }
 
 int FixContactHistoryIdem::pack_exchange(int i, double* buf) {
   int m = 0;
-  buf[m++] = ubuf(npartner_[i]).d;
-  for (int k = 0; k < npartner_[i]; ++k) {
-    buf[m++] = ubuf(partner_[static_cast<size_t>(i) * capacity_ + k]).d;
-    const double* v = &values_[(static_cast<size_t>(i) * capacity_ + k) * historySize_];
+  const int n = npartner_[i];
+  buf[m++] = ubuf(n).d;
+  for (int k = 0; k < n; ++k) {
+    const long r = slot(i, k);
+    buf[m++] = ubuf(partnerAt(r)).d;
+    const double* v = valuesAt(r);
     for (int d = 0; d < historySize_; ++d) buf[m++] = v[d];
   }
   return m;
@@ -177,12 +281,16 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
   int m = 0;
   const int n = static_cast<int>(ubuf(buf[m++]).i);
   ++generation_;
-  while (n > capacity_) growPartnerCapacity(2 * capacity_);
+  trimChain(nlocal, 0);  // whatever an earlier atom left in this slot
+  npartner_[nlocal] = 0;
+  while (chainCapacity(nlocal) < n) appendBlock(nlocal);
   npartner_[nlocal] = n;
+  noteSize(n);
   for (int k = 0; k < n; ++k) {
-    partner_[static_cast<size_t>(nlocal) * capacity_ + k] = static_cast<tagint>(ubuf(buf[m++]).i);
-    stamp_[static_cast<size_t>(nlocal) * capacity_ + k] = sweep_;
-    double* v = &values_[(static_cast<size_t>(nlocal) * capacity_ + k) * historySize_];
+    const long r = slot(nlocal, k);
+    partnerAt(r) = static_cast<tagint>(ubuf(buf[m++]).i);
+    stampAt(r) = sweep_;
+    double* v = valuesAt(r);
     for (int d = 0; d < historySize_; ++d) v[d] = buf[m++];
   }
   return m;
@@ -218,6 +326,8 @@ void FixContactHistoryIdem::unpack_restart(int nlocal, int nth) {
 }
 
 double FixContactHistoryIdem::memory_usage() {
-  return static_cast<double>(nmax_) *
-         (sizeof(int) + capacity_ * (sizeof(tagint) + sizeof(int) + historySize_ * sizeof(double)));
+  const double perRecord = sizeof(tagint) + sizeof(int) + historySize_ * sizeof(double);
+  return static_cast<double>(nmax_) * 2 * sizeof(int) +
+         static_cast<double>(next_.capacity()) * sizeof(int) +
+         static_cast<double>(chunks_.size()) * (static_cast<double>(blockSize_) * (1L << chunkBits_)) * perRecord;
 }

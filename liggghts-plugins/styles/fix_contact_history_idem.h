@@ -5,6 +5,9 @@
 #ifndef LMP_FIX_CONTACT_HISTORY_IDEM_H
 #define LMP_FIX_CONTACT_HISTORY_IDEM_H
 
+#include <memory>
+#include <vector>
+
 #include "fix.h"
 #include "lmptype.h"
 
@@ -18,6 +21,15 @@ namespace LAMMPS_NS {
 /// the history. Here a contact's record lives with *both* atoms of the pair, written by
 /// whichever rank owns each atom; it migrates with the atom (pack_exchange) and survives
 /// neighbour-list rebuilds without any help from the neighbour list.
+///
+/// Storage: a pool of blocks of `blockSize` records; an atom that has records owns a chain of
+/// blocks (its k-th record is slot k % blockSize of the (k / blockSize)-th block), an atom
+/// without records owns nothing, and blocks freed when contacts open are reused. Memory
+/// follows the records in use, not LIGGGHTS's atom->nmax (which grows in chunks of 16384
+/// atoms). The pool grows by whole chunks of blocks that are never reallocated, so a record
+/// does not move when the pool grows: indices and value pointers stay valid. Only erasing
+/// records (compaction) and the per-atom callbacks (copy, exchange, new atoms) move or drop
+/// records, and those change generation().
 ///
 /// Use from a force loop (newton off), either
 ///  * beginSweep(); for each touching pair find(i, tag_j, true) ...; endSweep() erases the
@@ -49,40 +61,70 @@ class FixContactHistoryIdem : public Fix {
   void beginSweep() { ++sweep_; }
   /// The history values of the contact of local atom i with `partner`; with create, a new
   /// zeroed record is made when there is none. Returns nullptr if absent and !create.
-  /// Creating a record may move all records (storage grows): earlier pointers become invalid.
+  /// Creating a record never moves the others (earlier pointers stay valid).
   double* find(int i, tagint partner, bool create);
   /// Index of the record of local atom i with `partner` (values(index) are its doubles), -1 if
-  /// absent and !create. Creating may grow the storage (generation() changes).
+  /// absent and !create. Creating never moves a record (generation() is unchanged).
   long recordIndex(int i, tagint partner, bool create);
-  double* values(long index) { return &values_[index * historySize_]; }
-  void markVisited(long index) { stamp_[index] = sweep_; }
+  double* values(long index) { return valuesAt(index); }
+  void markVisited(long index) { stampAt(index) = sweep_; }
   /// Erases the records not visited in the last sweep and those whose values are all zero
   /// (a zeroed record is an opened contact kept in place between neighbour-list builds).
   void dropStale();
-  /// Changes whenever records may have moved (storage grown, compacted, atoms copied).
+  /// Changes whenever records may have moved (compacted, atoms copied, exchanged, created).
   unsigned generation() const { return generation_; }
-  /// Makes room for one more record of atom i, so that the next find(i, ., true) moves nothing.
-  void reserveOne(int i) {
-    if (npartner_[i] == capacity_) growPartnerCapacity(2 * capacity_);
-  }
+  /// Makes room for one more record of atom i, so that the next find(i, ., true) allocates
+  /// nothing.
+  void reserveOne(int i);
   /// Erases the records of local atoms that find() did not visit since beginSweep().
   void endSweep();
 
  private:
-  void growPartnerCapacity(int newCapacity);
-  /// Erases the records for which keep(record index) is false, atom by atom, in place.
+  // A record index is block << slotBits_ | slot; block b is number (b & chunkMask_) of chunk
+  // b >> chunkBits_.
+  struct Chunk {
+    std::unique_ptr<tagint[]> partner;
+    std::unique_ptr<int[]> stamp;  // sweep that last visited the record
+    std::unique_ptr<double[]> values;
+  };
+  long recordOf(int block, int slot) const { return (static_cast<long>(block) << slotBits_) | slot; }
+  long position(long r) const {  // of record r in its chunk
+    return ((r >> slotBits_) & chunkMask_) * blockSize_ + (r & slotMask_);
+  }
+  const Chunk& chunkOf(long r) const { return chunks_[r >> (slotBits_ + chunkBits_)]; }
+  tagint& partnerAt(long r) { return chunkOf(r).partner[position(r)]; }
+  int& stampAt(long r) { return chunkOf(r).stamp[position(r)]; }
+  double* valuesAt(long r) { return &chunkOf(r).values[position(r) * historySize_]; }
+  /// Index of atom i's k-th record (k < capacity of its chain).
+  long slot(int i, int k) const;
+  /// Records atom i's chain can hold.
+  int chainCapacity(int i) const;
+  /// Appends one block to atom i's chain (from the free list, else a new one).
+  void appendBlock(int i);
+  int allocBlock();
+  /// Returns atom i's blocks beyond those holding `keep` records to the free list.
+  void trimChain(int i, int keep);
+  void noteSize(int n);
+  /// Erases the records for which keep(record index) is false, atom by atom, in place; frees
+  /// the chains of slots at or beyond nlocal (atoms that left or were copied elsewhere).
   template <class Keep>
   void compact(Keep keep);
 
   int historySize_ = 0;
-  int capacity_ = 0;  // records per atom
+  int blockSize_ = 0;  // records per block
+  int slotBits_ = 0, chunkBits_ = 0;
+  long slotMask_ = 0, chunkMask_ = 0;
   int nmax_ = 0;
   int sweep_ = 0;
+  int slotsInUse_ = 0;    // no atom slot at or above this owns a chain
+  int mostPartners_ = 0;  // largest npartner seen (sizes comm->maxexchange_fix)
   unsigned generation_ = 0;
-  int* npartner_ = nullptr;
-  tagint* partner_ = nullptr;  // [nmax_ * capacity_]
-  int* stamp_ = nullptr;       // sweep that last visited the record
-  double* values_ = nullptr;   // [nmax_ * capacity_ * historySize_]
+  int* npartner_ = nullptr;  // [nmax_] records of each atom
+  int* first_ = nullptr;     // [nmax_] first block of each atom's chain, -1 if none
+  std::vector<int> next_;    // [blocks] next block of the chain (or of the free list), -1 at the end
+  std::vector<Chunk> chunks_;
+  int freeHead_ = -1;  // free blocks, linked through next_
+  int freeBlocks_ = 0;
 };
 
 }  // namespace LAMMPS_NS

@@ -108,6 +108,13 @@ void PairHertzMindlin::init_style() {
   neighbor->requests[irequest]->half = 0;
   neighbor->requests[irequest]->gran = 1;
 
+  // Every run starts afresh: Neighbor::init() (each run) resets neighbor->ncalls to 0, so the
+  // first build of this run can have the count the last build of the previous run had (one
+  // build per run: the setup's) while the list differs (cutoffs from fixes that were removed,
+  // other atoms): without this the cached record indices of the old list were used with the
+  // new one (entries beyond entryRecords_, wrong records).
+  cachedBuild_ = -1;
+
   // The history fix persists across runs; create it once.
   const int ifix = modify->find_fix(kHistoryFixId);
   if (ifix >= 0) {
@@ -152,6 +159,16 @@ double PairHertzMindlin::init_one(int i, int j) {
   return maxRadius_[i] + maxRadius_[j];
 }
 
+namespace {
+// How far ahead in the neighbour list the records are fetched (a few pairs' worth of work
+// covers a memory latency).
+constexpr long kPrefetchAhead = 8;
+inline void prefetchRecord(const double* record, int size) {
+  __builtin_prefetch(record);
+  __builtin_prefetch(record + size - 1);  // a record may straddle two cache lines
+}
+}  // namespace
+
 void PairHertzMindlin::compute(int eflag, int vflag) {
   if (eflag || vflag)
     ev_setup(eflag, vflag);
@@ -182,7 +199,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
     for (int ii = 0; ii < inum; ++ii) entries += list->numneigh[ilist[ii]];
     entryRecords_.resize(entries);
   }
-  // Records moved (storage grown, compacted, atoms copied): the cached indices are stale.
+  // Records moved (compacted, atoms copied, exchanged or created): the cached indices are stale.
   auto forgetStaleIndices = [&]() {
     if (history_->generation() == cachedGeneration_) return;
     std::fill(entryRecords_.begin(), entryRecords_.end(), EntryRecords{kUnknown, kUnknown});
@@ -192,12 +209,21 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
   history_->beginSweep();
 
   long entry = 0;
+  const long entryCount = static_cast<long>(entryRecords_.size());
   for (int ii = 0; ii < inum; ++ii) {
     const int i0 = ilist[ii];
     const int* jlist = list->firstneigh[i0];
     const int jnum = list->numneigh[i0];
     for (int jj = 0; jj < jnum; ++jj, ++entry) {
       const int j0 = jlist[jj] & NEIGHMASK;
+      // The records live with the atoms, not in neighbour order: ask for those of a pair a
+      // few entries ahead so that their cache misses overlap this pair's work (the load of
+      // the history was a fifth of the sphere benchmark's time).
+      if (entry + kPrefetchAhead < entryCount) {
+        const EntryRecords& ahead = entryRecords_[entry + kPrefetchAhead];
+        if (ahead.a >= 0) prefetchRecord(history_->values(ahead.a), historySize);
+        if (ahead.b >= 0) prefetchRecord(history_->values(ahead.b), historySize);
+      }
       EntryRecords& records = entryRecords_[entry];
       // Canonical order (lower tag first): every rank that sees this pair computes the same
       // bits, so 1 and N ranks give the same physics and both atoms' records stay identical.
@@ -231,7 +257,9 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       double* recordB = nullptr;
       auto openRecords = [&]() {
         if (records.a < -1) {  // unknown or absent: find or create both
-          // Room first: creating a record may grow the storage and move every record.
+          // Room first, so that creating the two records grows nothing between them (a new
+          // record never moves the others; a record erased or an atom copied does, and
+          // changes the generation).
           if (localA) history_->reserveOne(a);
           if (localB) history_->reserveOne(b);
           forgetStaleIndices();

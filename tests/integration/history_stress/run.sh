@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# fix contacthistory/idem under stress: the pair's records reached through cached indices must
+# stay right while records are added block by block in the middle of a force sweep, while atom
+# slots are copied (atom sorting every 200 steps) and while atoms migrate between 2 ranks.
+# Expectation: the pair's history fix predefined with 1 or 3 records per block (a new block for
+# most new contacts, inside the sweep) gives bit for bit the final state of the default (4 per
+# block), for spheres and polyhedra, on 1 and 2 ranks. A stale cached index would read or write
+# another contact's history and change the trajectory.
+set -uo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+exe="${LIGGGHTS_IDEM:-liggghts-idem}"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+cd "$work"
+fails=0
+check() { if [[ "$1" == 1 ]]; then echo "ok   $2"; else echo "FAIL $2"; fails=$((fails + 1)); fi; }
+for shape in sphere polyhedron; do
+  n=9; [[ "$shape" == polyhedron ]] && n=15
+  for np in 1 2; do
+    launch=()
+    [[ "$np" != 1 ]] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
+    for cap in 0 1 3; do
+      out="${shape}_np${np}_cap$cap"
+      "${launch[@]}" "$exe" -in "$here/in.stress" -var dir "$here/../restart" -var SHAPE "$shape" \
+          -var N "$n" -var CAP "$cap" -var out "$out" -log none > "$out.out" 2>&1 \
+        || { tail "$out.out"; echo "FAIL $out did not run"; exit 1; }
+    done
+    ref="${shape}_np${np}_cap0.final"
+    contacts="$(awk '/^Ave neighs\/atom/ {print $4}' "${shape}_np${np}_cap0.out" | tail -1)"
+    for cap in 1 3; do
+      cmp -s "$ref" "${shape}_np${np}_cap$cap.final"
+      check $(( $? == 0 )) "$shape np $np: $cap record(s) per block ends bit for bit where 4 do (neighbours/atom $contacts)"
+    done
+  done
+done
+[[ "$fails" == 0 ]] && echo "history_stress: all checks passed" || { echo "history_stress: $fails check(s) failed"; exit 1; }
