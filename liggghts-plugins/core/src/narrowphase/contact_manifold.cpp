@@ -140,16 +140,17 @@ double pseudoAngle(double y, double x) {
 
 /// crossSection into `loop` (see the header), with scratch storage kept between calls.
 void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
-                      std::vector<Vec3>* penetrating, std::vector<Vec3>& loop) {
+                      std::vector<Vec3>& loop) {
   const shape::ConvexPolyhedron& s = *b.shape;
   const int nv = static_cast<int>(s.vertices().size());
+  thread_local std::vector<Vec3> x, pts;
   thread_local std::vector<double> h;
-  thread_local std::vector<Vec3> pts;
   thread_local std::vector<std::pair<double, int>> order;
+  x.resize(nv);
   h.resize(nv);
   for (int k = 0; k < nv; ++k) {
-    h[k] = n.dot(vertexWorld(b, R, k) - p);
-    if (penetrating && h[k] <= 0.0) penetrating->push_back(vertexWorld(b, R, k));
+    x[k] = vertexWorld(b, R, k);
+    h[k] = n.dot(x[k] - p);
   }
   pts.clear();
   loop.clear();
@@ -157,8 +158,7 @@ void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n
     const double ha = h[e[0]], hb = h[e[1]];
     if ((ha < 0.0) == (hb < 0.0)) continue;
     const int in = ha < 0.0 ? e[0] : e[1], out = ha < 0.0 ? e[1] : e[0];
-    const Vec3 xi = vertexWorld(b, R, in), xo = vertexWorld(b, R, out);
-    pts.push_back(xi + (h[in] / (h[in] - h[out])) * (xo - xi));
+    pts.push_back(x[in] + (h[in] / (h[in] - h[out])) * (x[out] - x[in]));
   }
   if (pts.size() < 3) return;
   // the section of a convex body is convex: order the points by angle about their mean
@@ -175,10 +175,9 @@ void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n
 
 }  // namespace
 
-std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
-                               std::vector<Vec3>* penetrating) {
+std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n) {
   std::vector<Vec3> loop;
-  crossSectionInto(b, R, p, n, penetrating, loop);
+  crossSectionInto(b, R, p, n, loop);
   return loop;
 }
 
@@ -216,7 +215,7 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   faceWorld(ref, Rref, refFace, reference);
 
   // Phase 2: section of the incident body by the reference plane, clipped to the reference face
-  crossSectionInto(inc, Rinc, reference[0], refNormal, nullptr, overlap);
+  crossSectionInto(inc, Rinc, reference[0], refNormal, overlap);
   clipToReferencePrism(overlap, reference, normal);
 
   // Phase 3: centroid (sliver or touching: mean of the incident vertices in the prism)

@@ -48,6 +48,23 @@ SeparationCache SeparationCache::fromArray(const double* in) {
   return c;
 }
 
+namespace detail {
+
+Simplex cachedSimplex(const PosedPair& pair, const SeparationCache& cache) {
+  Simplex s;
+  const int ni = static_cast<int>(pair.i.shape->vertices().size());
+  const int nj = static_cast<int>(pair.j.shape->vertices().size());
+  for (int k = 0; k < cache.simplexSize; ++k) {
+    const int ia = cache.simplex[k][0], ib = cache.simplex[k][1];
+    if (ia >= ni || ib >= nj) return Simplex{};
+    s.p[k] = minkowskiPoint(pair, ia, ib);
+  }
+  s.size = cache.simplexSize;
+  return s;
+}
+
+}  // namespace detail
+
 namespace {
 
 using detail::PosedPair;
@@ -74,24 +91,6 @@ bool separatedByCache(const PosedPair& pair, SeparationCache& cache, double tole
   r.witnessI = a, r.witnessJ = b;
   r.contactPoint = 0.5 * (a + b);
   return true;
-}
-
-/// Last step's simplex at the new poses (empty if an index does not fit the shapes).
-detail::Simplex cachedSimplex(const PosedPair& pair, const SeparationCache& cache) {
-  detail::Simplex s;
-  const int ni = static_cast<int>(pair.i.shape->vertices().size());
-  const int nj = static_cast<int>(pair.j.shape->vertices().size());
-  for (int k = 0; k < cache.simplexSize; ++k) {
-    const int ia = cache.simplex[k][0], ib = cache.simplex[k][1];
-    if (ia >= ni || ib >= nj) return detail::Simplex{};
-    detail::SupportPoint& p = s.p[k];
-    p.ia = ia, p.ib = ib;
-    p.a = vertexWorld(pair.i, pair.Ri, ia);
-    p.b = vertexWorld(pair.j, pair.Rj, ib);
-    p.w = p.a - p.b;
-  }
-  s.size = cache.simplexSize;
-  return s;
 }
 
 /// Depth along a fixed normal from the support functions: s_n = h_j(n) + h_i(-n).
@@ -137,7 +136,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
 
   // Phase 1: GJK distance, from last step's simplex when there is one.
   detail::Simplex warm;
-  if (cache.valid) warm = cachedSimplex(pair, cache);
+  if (cache.valid) warm = detail::cachedSimplex(pair, cache);
   const detail::GjkResult g =
       detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
   r.iterations = g.iterations;

@@ -6,16 +6,20 @@
 
 namespace idem::narrowphase::detail {
 
-SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ) {
+SupportPoint minkowskiPoint(const PosedPair& pair, int ia, int ib) {
   SupportPoint s;
-  s.ia = supportIndexWorld(pair.i, pair.Ri, d, hintI);
-  s.ib = supportIndexWorld(pair.j, pair.Rj, -d, hintJ);
-  hintI = s.ia;
-  hintJ = s.ib;
-  s.a = vertexWorld(pair.i, pair.Ri, s.ia);
-  s.b = vertexWorld(pair.j, pair.Rj, s.ib);
+  s.ia = ia;
+  s.ib = ib;
+  s.a = vertexWorld(pair.i, pair.Ri, ia);
+  s.b = vertexWorld(pair.j, pair.Rj, ib);
   s.w = s.a - s.b;
   return s;
+}
+
+SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ) {
+  hintI = supportIndexWorld(pair.i, pair.Ri, d, hintI);
+  hintJ = supportIndexWorld(pair.j, pair.Rj, -d, hintJ);
+  return minkowskiPoint(pair, hintI, hintJ);
 }
 
 namespace {

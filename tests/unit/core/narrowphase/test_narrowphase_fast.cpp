@@ -361,14 +361,7 @@ TEST(NarrowPhaseFast, LastStepsSimplexThroughTheHistoryGivesTheColdAnswerWithout
       const Vec3 mid = 0.5 * (i.pose.position + j.pose.position);
       const Body si = shifted(i, mid), sj = shifted(j, mid);
       const detail::PosedPair pair(si, sj);
-      detail::Simplex start;
-      for (int k = 0; k < before.simplexSize; ++k) {
-        detail::SupportPoint& p = start.p[k];
-        p.ia = before.simplex[k][0], p.ib = before.simplex[k][1];
-        p.a = vertexWorld(si, pair.Ri, p.ia), p.b = vertexWorld(sj, pair.Rj, p.ib);
-        p.w = p.a - p.b;
-      }
-      start.size = before.simplexSize;
+      const detail::Simplex start = detail::cachedSimplex(pair, before);
       int hi = 0, hj = 0;
       coldGjk += detail::gjk(pair, before.direction, hi, hj, 0.0, 64).iterations;
       hi = hj = 0;

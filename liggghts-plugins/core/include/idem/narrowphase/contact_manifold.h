@@ -39,8 +39,8 @@
 // section without area (touching, s_n ~ 0) falls back to the mean of the incident vertices
 // within s_n of the reference plane. The clipped area (`contactArea`) is returned for
 // edge-face and face-face contacts; a contact with a vertex feature does not build the polygon
-// (its point is on the witness line) and reports area 0. Witness points: for edge-edge the closest points of the two edges, for
-// vertex-face the vertex and its projection on the face.
+// (its point is on the witness line) and reports area 0. Witness points: for edge-edge the
+// closest points of the two edges, for vertex-face the vertex and its projection on the face.
 #pragma once
 
 #include <vector>
@@ -74,10 +74,8 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
 // --- planar polygon helpers (world frame, reusable by the walls) --------------------------
 
 /// Section of body b by the plane through p with unit normal n: the convex loop where its
-/// edges cross the plane (from the side n . (x - p) < 0). Vertices on that side are appended
-/// to `penetrating` when given.
-std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
-                               std::vector<Vec3>* penetrating = nullptr);
+/// edges cross the plane (from the side n . (x - p) < 0).
+std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n);
 /// Sutherland–Hodgman: the part of a planar polygon with (x - p) . m >= 0.
 std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
                                      const Vec3& m);

@@ -84,6 +84,8 @@ struct SupportPoint {
 
 /// Support point of A - B in direction d; hints are updated with the vertices found.
 SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ);
+/// The point of A - B of vertex ia of body i and vertex ib of body j, at the current poses.
+SupportPoint minkowskiPoint(const PosedPair& pair, int ia, int ib);
 
 struct Simplex {
   std::array<SupportPoint, 4> p;
@@ -106,6 +108,10 @@ struct GjkResult {
 /// to EPA).
 GjkResult gjk(const PosedPair& pair, const Vec3& initialDirection, int& hintI, int& hintJ,
               double originTolerance, int maxIterations, const Simplex& warm = Simplex{});
+
+/// The cache's last simplex (its vertex pairs) at the pair's current poses: GJK's warm start.
+/// Empty if the cache holds none or an index does not fit the shapes.
+Simplex cachedSimplex(const PosedPair& pair, const SeparationCache& cache);
 
 struct EpaResult {
   bool converged = false;
