@@ -121,6 +121,20 @@ long FixContactHistoryIdem::slot(int i, int k) const {
   return recordOf(b, k % blockSize_);
 }
 
+void FixContactHistoryIdem::resetChain(int i, int n) {
+  trimChain(i, 0);
+  npartner_[i] = 0;
+  if (n == 0) return;
+  while (chainCapacity(i) < n) appendBlock(i);
+  npartner_[i] = n;
+}
+
+void FixContactHistoryIdem::copyRecord(long from, long to) {
+  partnerAt(to) = partnerAt(from);
+  stampAt(to) = stampAt(from);
+  std::copy_n(valuesAt(from), historySize_, valuesAt(to));
+}
+
 void FixContactHistoryIdem::noteSize(int n) {
   if (n <= mostPartners_) return;
   mostPartners_ = n;
@@ -180,11 +194,7 @@ void FixContactHistoryIdem::compact(Keep keep) {
       const long from = recordOf(rb, rk);
       if (keep(from)) {
         const long to = recordOf(wb, wk);
-        if (to != from) {
-          partnerAt(to) = partnerAt(from);
-          stampAt(to) = stampAt(from);
-          std::copy_n(valuesAt(from), historySize_, valuesAt(to));
-        }
+        if (to != from) copyRecord(from, to);
         ++kept;
         if (++wk == blockSize_ && kept < n) {
           wb = next_[wb];
@@ -245,17 +255,8 @@ void FixContactHistoryIdem::copy_arrays(int i, int j, int /*delflag*/) {
   // j gets its own copy and i keeps its records (LIGGGHTS's replicate copies atoms); a slot
   // that only served as a source is reclaimed by the next compaction once it is beyond nlocal.
   const int n = npartner_[i];
-  trimChain(j, 0);
-  npartner_[j] = 0;
-  if (n == 0) return;
-  while (chainCapacity(j) < n) appendBlock(j);
-  npartner_[j] = n;
-  for (int k = 0; k < n; ++k) {
-    const long from = slot(i, k), to = slot(j, k);
-    partnerAt(to) = partnerAt(from);
-    stampAt(to) = stampAt(from);
-    std::copy_n(valuesAt(from), historySize_, valuesAt(to));
-  }
+  resetChain(j, n);
+  for (int k = 0; k < n; ++k) copyRecord(slot(i, k), slot(j, k));
 }
 
 void FixContactHistoryIdem::set_arrays(int i) {
@@ -281,10 +282,7 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
   int m = 0;
   const int n = static_cast<int>(ubuf(buf[m++]).i);
   ++generation_;
-  trimChain(nlocal, 0);  // whatever an earlier atom left in this slot
-  npartner_[nlocal] = 0;
-  while (chainCapacity(nlocal) < n) appendBlock(nlocal);
-  npartner_[nlocal] = n;
+  resetChain(nlocal, n);  // whatever an earlier atom left in this slot goes
   noteSize(n);
   for (int k = 0; k < n; ++k) {
     const long r = slot(nlocal, k);

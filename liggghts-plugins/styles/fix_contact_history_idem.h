@@ -104,6 +104,11 @@ class FixContactHistoryIdem : public Fix {
   int allocBlock();
   /// Returns atom i's blocks beyond those holding `keep` records to the free list.
   void trimChain(int i, int keep);
+  /// Atom slot i gets a chain with room for exactly the blocks of n records, npartner n (the
+  /// records' contents are the caller's to write); its old records are gone.
+  void resetChain(int i, int n);
+  /// Record `to` becomes a copy of record `from` (partner, stamp, values).
+  void copyRecord(long from, long to);
   void noteSize(int n);
   /// Erases the records for which keep(record index) is false, atom by atom, in place; frees
   /// the chains of slots at or beyond nlocal (atoms that left or were copied elsewhere).

@@ -9,10 +9,8 @@
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
-work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0
-check() { if [[ "$1" == 1 ]]; then echo "ok   $2"; else echo "FAIL $2"; fails=$((fails + 1)); fi; }
+source "$here/../check_lib/checks.sh"
+enter_scratch_dir
 for shape in sphere polyhedron; do
   n=9; [[ "$shape" == polyhedron ]] && n=15
   for np in 1 2; do
@@ -32,4 +30,4 @@ for shape in sphere polyhedron; do
     done
   done
 done
-[[ "$fails" == 0 ]] && echo "history_stress: all checks passed" || { echo "history_stress: $fails check(s) failed"; exit 1; }
+report history_stress

@@ -11,10 +11,8 @@
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
-work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0
-check() { if [[ "$1" == 1 ]]; then echo "ok   $2"; else echo "FAIL $2"; fails=$((fails + 1)); fi; }
+source "$here/../check_lib/checks.sh"
+enter_scratch_dir
 run() {  # run NP INPUT OUT SHAPE [FROM]
   local launch=()
   [[ "$1" != 1 ]] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$1")
@@ -48,4 +46,4 @@ cp "$here/in.styles" "$work/in.styles"
     -log none > other.out 2>&1
 grep -q "ERROR: fix polyhedron/shapes shapes: the shape templates differ from those in the restart file" other.out
 check $(( $? == 0 )) "other shape templates after read_restart: $(grep ERROR other.out | cut -c1-110)..."
-[[ "$fails" == 0 ]] && echo "restart: all checks passed" || { echo "restart: $fails check(s) failed"; exit 1; }
+report restart
