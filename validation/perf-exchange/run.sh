@@ -3,7 +3,8 @@
 #     validation/perf-exchange/run.sh [BUILD_DIR]
 # 1. idem_exchange_bench under mpirun -np 2: one coupling exchange through the shared-memory
 #    segment for 1e3..1e6 particles (and the packed-bed case's 432), beside a memcpy of the same
-#    bytes and an MPI all-reduce exchange of the same data  -> results/exchange_cost.csv, .png
+#    bytes, the hand-off floor (the same bytes memcpy'd across two processes) and an MPI
+#    all-reduce exchange of the same data  -> results/exchange_cost.csv, .png
 # 2. the packed-bed and settling-sphere cases run with idem-run; the share of their wall time
 #    spent in exchange = (exchanges in coupling.csv) x (measured cost of one exchange at the
 #    case's particle count) / (wall time of the coupled run)   -> results/coupled_share.csv
@@ -28,7 +29,7 @@ OUT="$HERE/results"; mkdir -p "$OUT"
 } > "$OUT/stamp.txt"
 cat "$OUT/stamp.txt"
 
-echo "=== 1. one exchange: shared memory vs memcpy vs MPI all-reduce (2 ranks)"
+echo "=== 1. one exchange: shared memory vs memcpy vs hand-off floor vs MPI all-reduce (2 ranks)"
 mpirun --allow-run-as-root --oversubscribe -np 2 "$BENCH" --csv "$OUT/exchange_cost.csv" \
     1 432 1000 10000 100000 1000000 | tee "$OUT/exchange_cost.txt"
 
@@ -71,7 +72,8 @@ import matplotlib; matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 N = [int(r["particles"]) for r in bench]
 fig, ax = plt.subplots(figsize=(6.4, 4.4))
-for key, lab in (("shm_median_s", "shared-memory exchange (idem)"), ("memcpy_median_s", "memcpy of the same bytes"),
+for key, lab in (("shm_median_s", "shared-memory exchange (idem)"), ("memcpy_median_s", "memcpy of the same bytes (one core)"),
+                 ("handoff_median_s", "hand-off floor: memcpy in, across, out (two processes)"),
                  ("allreduce_median_s", "MPI all-reduce exchange (2 ranks)")):
     ax.loglog(N, [float(r[key]) * 1e6 for r in bench], "o-", label=lab)
 ax.loglog(N, [2 * float(r["memcpy_median_s"]) * 1e6 for r in bench], "k:", label="2 x memcpy (target)")

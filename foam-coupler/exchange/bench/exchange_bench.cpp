@@ -11,6 +11,12 @@
 //              the answer; CFD reads every present tag in place, writes N forces, endWrite;
 //              DEM reads the N forces. Timed on rank 0 from beginWrite to the last force read.
 //   memcpy:    rank 0 copies bytesPerParticle x N bytes between two warm buffers.
+//   handoff:   the floor of any exchange between two processes on two cores: the same bytes
+//              memcpy'd by rank 0 into an MPI shared-memory window, by rank 1 out of it, and
+//              the force bytes back the same way; hand-overs by spinning on a flag in the
+//              window (no liveness checks, no presence, no tags). The cache lines cross
+//              between the cores here exactly as in the exchange, which a one-core memcpy
+//              never pays.
 //   allreduce: DEM zeroes and packs a global array (14 doubles per particle), MPI_Allreduce
 //              (sum) to both ranks, CFD reads it, zeroes and packs 3 force doubles per
 //              particle, MPI_Allreduce back, DEM reads. Timed on rank 0 the same way.
@@ -20,6 +26,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -182,6 +189,59 @@ Stats benchMemcpy(std::size_t bytes, double& checksum) {
   return summarise(times);
 }
 
+// ---------------------------------------------------------------------- hand-off floor
+Stats benchHandoff(long n, int rank, std::size_t bytesIn, std::size_t bytesOut, double& checksum) {
+  constexpr std::size_t kFlags = 128;  // two flags, each on its own cache line
+  MPI_Win win;
+  unsigned char* base = nullptr;
+  const MPI_Aint size = rank == 0 ? static_cast<MPI_Aint>(kFlags + bytesIn + bytesOut) : 0;
+  MPI_Win_allocate_shared(size, 64, MPI_INFO_NULL, MPI_COMM_WORLD, &base, &win);
+  MPI_Aint got = 0;
+  int unit = 0;
+  MPI_Win_shared_query(win, 0, &got, &unit, &base);
+  auto* sent = new (base) std::atomic<std::uint32_t>(0);
+  auto* answered = new (base + 64) std::atomic<std::uint32_t>(0);
+  unsigned char* particles = base + kFlags;
+  unsigned char* forces = particles + bytesIn;
+  std::vector<unsigned char> local(std::max(bytesIn, bytesOut), 1);
+  MPI_Barrier(MPI_COMM_WORLD);
+  int reps = 0;
+  std::vector<double> times;
+  if (rank == 0) {
+    auto exchange = [&](std::uint32_t k) {
+      const auto t0 = Clock::now();
+      std::memcpy(particles, local.data(), bytesIn);
+      sent->store(k, std::memory_order_release);
+      while (answered->load(std::memory_order_acquire) != k) {
+      }
+      std::memcpy(local.data(), forces, bytesOut);
+      return seconds(t0, Clock::now());
+    };
+    std::uint32_t k = 1;
+    double first = 0;
+    for (int w = 0; w < 3; ++w) first = exchange(k++);
+    reps = repetitions(first);
+    MPI_Send(&reps, 1, MPI_INT, 1, 1, MPI_COMM_WORLD);
+    for (int r = 0; r < reps; ++r) times.push_back(exchange(k++));
+    sent->store(0xffffffffu, std::memory_order_release);  // the end
+    checksum += local[n / 2 % bytesOut];
+  } else {
+    for (std::uint32_t k = 1;; ++k) {
+      std::uint32_t now;
+      while ((now = sent->load(std::memory_order_acquire)) < k) {
+      }
+      if (now == 0xffffffffu) break;
+      std::memcpy(local.data(), particles, bytesIn);
+      std::memcpy(forces, local.data(), bytesOut);
+      answered->store(k, std::memory_order_release);
+    }
+    MPI_Recv(&reps, 1, MPI_INT, 0, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  MPI_Win_free(&win);
+  return rank == 0 ? summarise(times) : Stats{};
+}
+
 // ---------------------------------------------------------------------- MPI all-reduce
 Stats benchAllreduce(long n, int rank, double& checksum) {
   constexpr int kIn = 14, kOut = 3;  // doubles per particle each way
@@ -267,27 +327,33 @@ int main(int argc, char** argv) {
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
     std::fprintf(out, "particles,bytes,shm_median_s,shm_min_s,memcpy_median_s,memcpy_min_s,"
-                      "allreduce_median_s,allreduce_min_s,shm_over_memcpy,allreduce_over_shm\n");
+                      "allreduce_median_s,allreduce_min_s,shm_over_memcpy,allreduce_over_shm,"
+                      "handoff_median_s,handoff_min_s,shm_over_handoff\n");
   }
   if (rank == 0)
-    std::printf("%10s %12s %14s %14s %14s %10s %12s\n", "particles", "bytes", "shm [us]",
-                "memcpy [us]", "allreduce [us]", "shm/memcpy", "allred/shm");
+    std::printf("%10s %12s %12s %12s %12s %14s %10s %11s %10s\n", "particles", "bytes",
+                "shm [us]", "memcpy [us]", "handoff [us]", "allreduce [us]", "shm/memcpy",
+                "shm/handoff", "allred/shm");
+  // Bytes each way of the paper's set: the force comes back, everything else goes to CFD.
+  const std::size_t bppBack = ex::traits(ex::Field::FluidForce).elementBytes;
   double checksum = 0;
   for (long n : sizes) {
     const Stats shm = benchShm(n, rank, checksum);
     Stats mem;
     if (rank == 0) mem = benchMemcpy(bpp * n, checksum);
     MPI_Barrier(MPI_COMM_WORLD);
+    const Stats hand = benchHandoff(n, rank, (bpp - bppBack) * n, bppBack * n, checksum);
     const Stats red = benchAllreduce(n, rank, checksum);
     if (rank == 0) {
-      std::printf("%10ld %12zu %14.2f %14.2f %14.2f %10.2f %12.2f\n", n, bpp * n, 1e6 * shm.median,
-                  1e6 * mem.median, 1e6 * red.median, shm.median / mem.median,
-                  red.median / shm.median);
+      std::printf("%10ld %12zu %12.2f %12.2f %12.2f %14.2f %10.2f %11.2f %10.2f\n", n, bpp * n,
+                  1e6 * shm.median, 1e6 * mem.median, 1e6 * hand.median, 1e6 * red.median,
+                  shm.median / mem.median, shm.median / hand.median, red.median / shm.median);
       std::fflush(stdout);
       if (out)
-        std::fprintf(out, "%ld,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4f,%.4f\n", n, bpp * n,
-                     shm.median, shm.minimum, mem.median, mem.minimum, red.median, red.minimum,
-                     shm.median / mem.median, red.median / shm.median);
+        std::fprintf(out, "%ld,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.4f,%.4f,%.9g,%.9g,%.4f\n", n,
+                     bpp * n, shm.median, shm.minimum, mem.median, mem.minimum, red.median,
+                     red.minimum, shm.median / mem.median, red.median / shm.median, hand.median,
+                     hand.minimum, shm.median / hand.median);
     }
   }
   if (out) std::fclose(out);

@@ -16,7 +16,7 @@ namespace idem::exchange::detail {
 /// "iDEMxchg" little-endian.
 constexpr std::uint64_t kMagic = 0x6768637856454469ULL;
 /// Bump on any change after the StablePrefix.
-constexpr std::uint32_t kLayoutVersion = 1;
+constexpr std::uint32_t kLayoutVersion = 2;
 /// Ranks per side that can be watched (one heartbeat slot each).
 constexpr int kMaxRanksPerSide = 1024;
 constexpr std::size_t kFailureChars = 512;
@@ -59,7 +59,9 @@ struct alignas(64) SideBlock {
   std::atomic<std::uint32_t> ranksFinished;  ///< finish() calls
   std::atomic<std::int32_t> failedRank;      ///< rank + 1 of the first rank that failed
   std::atomic<std::uint32_t> failureReady;   ///< failure text complete
-  std::uint32_t reserved0;
+  /// Peer ranks asleep (futex) on `sequence`: the writer makes the wake-up system call only
+  /// when someone sleeps (layout 2; a waiter that spins sees the new sequence by itself).
+  std::atomic<std::uint32_t> sleepers;
   std::atomic<std::int64_t> pendingParticles;  ///< sum over ranks of the running exchange
   std::atomic<std::int64_t> step;              ///< stamp of the last completed exchange
   std::atomic<double> time;

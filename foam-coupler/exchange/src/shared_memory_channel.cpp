@@ -59,6 +59,16 @@ constexpr std::int64_t kNsPerMs = 1000000;
 // before it counts as the debris of a creator that died half-way.
 constexpr std::int64_t kHeaderGraceNs = 500 * kNsPerMs;
 
+// One iteration of a spin wait: tells the core (and a hyper-threaded sibling) that this
+// is a busy loop.
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 std::string errnoText(const std::string& what, const std::string& name) {
   return what + " " + name + ": " + std::strerror(errno);
 }
@@ -636,7 +646,19 @@ bool SharedMemoryChannel::checkSide(Side side, const char* waitingFor) const {
 
 template <class Ready>
 bool SharedMemoryChannel::waitFor(std::atomic<std::uint32_t>& word, Ready ready, Side watched,
-                                  const char* waitingFor, std::int64_t deadlineNs) {
+                                  const char* waitingFor, std::int64_t deadlineNs,
+                                  std::atomic<std::uint32_t>* sleepers) {
+  if (options_.spin.count() > 0 && !ready()) {
+    // Most hand-overs of a running exchange complete within microseconds: poll the word
+    // before paying for the liveness check (a /proc read) and a futex sleep and wake-up.
+    const std::int64_t spinEnd = monotonicNs() + options_.spin.count() * 1000;
+    do {
+      for (int i = 0; i < 64; ++i) {
+        if (ready()) return true;
+        cpuRelax();
+      }
+    } while (monotonicNs() < spinEnd);
+  }
   for (;;) {
     // Read the word before testing, so that a change after the test makes futexWait
     // return at once instead of sleeping a full poll interval.
@@ -655,7 +677,11 @@ bool SharedMemoryChannel::waitFor(std::atomic<std::uint32_t>& word, Ready ready,
       markFailed(error.what());
       throw;
     }
+    // seq_cst on both sides (here and in endWrite): either the writer sees this sleeper
+    // and wakes it, or its new sequence came first and futexWait returns at once.
+    if (sleepers != nullptr) sleepers->fetch_add(1, std::memory_order_seq_cst);
     detail::futexWait(word, seen, options_.pollInterval);
+    if (sleepers != nullptr) sleepers->fetch_sub(1, std::memory_order_relaxed);
   }
 }
 
@@ -668,7 +694,7 @@ void SharedMemoryChannel::beginWrite(StepStamp stamp, AtomTag maxTag) {
     const std::uint32_t need = completed_;
     const bool answered = waitFor(
         peer.sequence, [&] { return peer.sequence.load(std::memory_order_acquire) >= need; },
-        Side::Cfd, "waiting for the fluid forces");
+        Side::Cfd, "waiting for the fluid forces", 0, &peer.sleepers);
     if (!answered) {
       throw PeerFailure(self() + ": the CFD side finished without answering " + where(),
                         PeerFailure::Kind::Finished, Side::Cfd, 0);
@@ -758,8 +784,8 @@ void SharedMemoryChannel::endWrite(std::int64_t writtenParticles) {
     const std::int64_t total = mine.pendingParticles.exchange(0, std::memory_order_acq_rel);
     if (who_.side == Side::Dem) header_->particleCount.store(total, std::memory_order_relaxed);
     mine.state.store(static_cast<std::uint32_t>(SideState::Written), std::memory_order_relaxed);
-    mine.sequence.store(completed_, std::memory_order_release);
-    detail::futexWakeAll(mine.sequence);
+    mine.sequence.store(completed_, std::memory_order_seq_cst);
+    if (mine.sleepers.load(std::memory_order_seq_cst) != 0) detail::futexWakeAll(mine.sequence);
   }
   beat();
 }
@@ -772,7 +798,8 @@ std::optional<StepStamp> SharedMemoryChannel::awaitPeer() {
   const bool arrived = waitFor(
       peer.sequence, [&] { return peer.sequence.load(std::memory_order_acquire) >= need; },
       peerSide,
-      who_.side == Side::Dem ? "waiting for the fluid forces" : "waiting for the particles");
+      who_.side == Side::Dem ? "waiting for the fluid forces" : "waiting for the particles", 0,
+      &peer.sleepers);
   if (!arrived) return std::nullopt;
   refreshMapping();  // may move header_: `peer` is stale from here on
   const SideBlock& answered = header_->sides[static_cast<int>(peerSide)];

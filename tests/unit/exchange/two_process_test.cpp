@@ -406,5 +406,48 @@ TEST_F(TwoProcesses, MismatchedFieldSetIsRejectedByBothSides) {
   EXPECT_FALSE(segmentExists(name));
 }
 
+// A writer makes the futex wake-up call only when its peer counts itself asleep (layout 2).
+// Both sides here sleep at once (spin 0) and poll only every 2 s, and each side makes the
+// other wait 20 ms: every wait ends in a futex sleep that only the writer's wake-up can cut
+// short. 2 x 8 waits of 20 ms take about 0.35 s; one lost wake-up costs about 2 s more.
+TEST_F(TwoProcesses, SleepingPeerIsWokenByTheWriterNotByItsPollTimeout) {
+  const std::string name = uniqueName("wake");
+  ChannelOptions options = quickOptions();
+  options.spin = std::chrono::microseconds(0);
+  options.pollInterval = std::chrono::milliseconds(2000);
+  options.stallTimeout = std::chrono::milliseconds(8000);
+  constexpr int kExchanges = 8;
+  const auto pause = std::chrono::milliseconds(20);
+  auto dem = SharedMemoryChannel::create(name, {Side::Dem, 0, 1}, kFields, 8, options);
+  const pid_t cfd = spawn([&] {
+    auto channel = SharedMemoryChannel::open(name, {Side::Cfd, 0, 1}, kFields, options);
+    for (int k = 1; k <= kExchanges; ++k) {
+      const auto stamp = channel->awaitPeer();
+      if (!stamp || stamp->step != 100 * k) return 1;
+      std::this_thread::sleep_for(pause);  // the DEM side falls asleep meanwhile
+      channel->beginWrite({k, 0.0}, 0);
+      channel->array<Field::FluidForce>()[1] = Vec3{double(k), 0.0, 0.0};
+      channel->endWrite(1);
+    }
+    if (channel->awaitPeer()) return 2;
+    channel->finish();
+    return 0;
+  });
+  const auto start = Clock::now();
+  for (int k = 1; k <= kExchanges; ++k) {
+    std::this_thread::sleep_for(pause);  // the CFD side falls asleep meanwhile
+    dem->beginWrite({100 * k, 0.0}, 1);
+    dem->presence().mark(1);
+    dem->endWrite(1);
+    ASSERT_TRUE(dem->awaitPeer());
+    ASSERT_EQ(dem->array<Field::FluidForce>()[1].x, double(k));
+  }
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  dem->finish();
+  EXPECT_EQ(reap(cfd), 0);
+  EXPECT_LT(elapsed, 2 * kExchanges * 0.020 + 1.5)
+      << "a sleeping side waited out its 2 s poll: a wake-up was lost";
+}
+
 }  // namespace
 }  // namespace idem::exchange

@@ -52,6 +52,11 @@ struct ChannelOptions {
   std::chrono::milliseconds attachTimeout{60000};
   /// Longest sleep of a wait between two checks of the peer's liveness.
   std::chrono::milliseconds pollInterval{5};
+  /// How long a wait first spins on the shared word (no system call, no liveness check)
+  /// before it checks the peer and sleeps. A hand-over that completes within it costs a
+  /// cache-line transfer instead of a futex wake-up and a /proc read; 0 sleeps at once
+  /// (for an oversubscribed machine, where a spinning waiter takes the peer's core).
+  std::chrono::microseconds spin{50};
 };
 
 namespace detail {
@@ -113,9 +118,11 @@ class SharedMemoryChannel final : public ExchangeChannel {
   void growTo(AtomTag maxTag);
   /// Waits until `ready()` holds, sleeping on `word`; checks `watched` between sleeps.
   /// Returns false if `watched` finished first. A positive `deadlineNs` bounds the wait.
+  /// `sleepers`, if given, counts this rank while it sleeps (the writer of `word` wakes
+  /// only when it is non-zero).
   template <class Ready>
   bool waitFor(std::atomic<std::uint32_t>& word, Ready ready, Side watched, const char* waitingFor,
-               std::int64_t deadlineNs = 0);
+               std::int64_t deadlineNs = 0, std::atomic<std::uint32_t>* sleepers = nullptr);
   /// Throws PeerFailure if a rank of `side` (other than this rank) is dead, stalled,
   /// failed or missing; returns true if `side` finished cleanly.
   bool checkSide(Side side, const char* waitingFor) const;
