@@ -1,6 +1,6 @@
 #!/bin/bash
 # Cost of polyhedra against spheres on the same settled scene (issue 3, "Benchmark"):
-#   bash validation/perf-polyhedra/run.sh [--quick] [--strict] [--yade]
+#   bash validation/perf-polyhedra/run.sh [--quick] [--strict] [--yade] [--scaling]
 # Scenes: NX x NX x NZ grains (equivalent diameter 5 mm, E = 10 MPa, dt = 2e-5 s, e = 0.3,
 # mu = 0.5) on a lattice in a 5-wall box, settled for NSETTLE steps, then NSTEP timed steps:
 # spheres (hertz/mindlin), 25-corner polyhedra AR 1.0 and 2.0 with detection fast, then the
@@ -9,6 +9,9 @@
 # the settled AR 1.0 bed (fix vtk/polyhedron) and every scene's true contacts (compute
 # pair/idem/local) at the snapshot, then Yade's CGAL polyhedra (yade/bench.py, one thread) are
 # timed on that same bed; writes results/yade.{md,csv} and prints iDEM vs Yade.
+# --scaling: instead, spheres and AR 1.0 polyhedra (detection fast only) on beds of the same
+# height (NZ 20) and NX = SCALING_NX (default 7 10 20 50: 980 to 50 000 grains); writes
+# results/scaling.{md,csv,png} (about 40 min on one core for the default sizes).
 # Env: LIGGGHTS_EXE (default build tree, copied first), PERF_WORKDIR (new /tmp dir),
 # PERF_RESULTS (default results/ here), YADE_NRELAX / YADE_NSTEP (full 100 / 100, quick 50 / 50),
 # YADE_VERLET, YADE_TRACE (see yade/bench.py).
@@ -24,8 +27,13 @@ RES="${PERF_RESULTS:-$HERE/results}"
 mkdir -p "$WORK" "$RES"
 cp "$SRC" "$WORK/liggghts-idem"
 cp "$HERE"/*.styles "$HERE"/*.walls "$HERE"/*.second "$WORK/"
-QUICK=0; STRICT=0; YADE=0
-for a in "$@"; do [ "$a" = --quick ] && QUICK=1; [ "$a" = --strict ] && STRICT=1; [ "$a" = --yade ] && YADE=1; done
+QUICK=0; STRICT=0; YADE=0; SCALING=0
+for a in "$@"; do
+  case "$a" in
+    --quick) QUICK=1 ;; --strict) STRICT=1 ;; --yade) YADE=1 ;; --scaling) SCALING=1 ;;
+    *) echo "run.sh: unknown option $a (accepted: --quick --strict --yade --scaling)" >&2; exit 2 ;;
+  esac
+done
 if [ $YADE = 1 ] && ! command -v yade > /dev/null; then
   echo "run.sh --yade: yade not on PATH (apt-get install -y yade)" >&2; exit 1
 fi
@@ -37,17 +45,26 @@ cd "$WORK"
   echo "commit: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown) (+ $(git -C "$ROOT" status --porcelain liggghts-plugins 2>/dev/null | wc -l) uncommitted files under liggghts-plugins/)"
   echo "machine: $(uname -a)"
   echo "nproc: $(nproc); cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-  echo "mode: $([ $QUICK = 1 ] && echo quick || echo full); NX=$NX NZ=$NZ NSETTLE=$NSETTLE NSTEP=$NSTEP"
+  echo "mode: $([ $QUICK = 1 ] && echo quick || echo full)$([ $SCALING = 1 ] && echo ", scaling NX=${SCALING_NX:-7 10 20 50}"); NX=$NX NZ=$NZ NSETTLE=$NSETTLE NSTEP=$NSTEP"
   if [ $YADE = 1 ]; then echo "yade: $(dpkg-query -W -f '${Version}' yade 2>/dev/null || echo unknown)"; fi
-} > "$RES/stamp.txt"
-run() {  # NAME KIND AR NX
+} > "$RES/$([ $SCALING = 1 ] && echo scaling_)stamp.txt"
+run() {  # NAME KIND AR NX [SECOND]
   echo "run $1 (load $(cut -d' ' -f1 /proc/loadavg))" >&2
   echo "$1 $(cut -d' ' -f1 /proc/loadavg)" >> loads.txt
   /usr/bin/time -v ./liggghts-idem -in "$HERE/in.bench" -var KIND "$2" -var AR "$3" -var NX "$4" \
-      -var NZ "$NZ" -var NSETTLE "$NSETTLE" -var NSTEP "$NSTEP" -var OUT "$1" -var EXPORT $YADE -log none \
+      -var NZ "$NZ" -var NSETTLE "$NSETTLE" -var NSTEP "$NSTEP" -var OUT "$1" -var EXPORT $YADE \
+      -var SECOND "${5:-$2.second}" -log none \
       > "$1.screen" 2> "$1.time" || { tail "$1.screen"; echo "run $1 failed"; exit 1; }
 }
 : > loads.txt
+if [ $SCALING = 1 ]; then
+  for nx in ${SCALING_NX:-7 10 20 50}; do
+    run sphere_$nx sphere 1.0 $nx
+    run ar1_$nx polyhedron 1.0 $nx sphere.second  # fast only (sphere.second has no second pass)
+  done
+  /usr/bin/python3 "$HERE/summarise.py" "$WORK" "$RES" --scaling
+  exit 0
+fi
 run sphere sphere 1.0 $NX
 run ar1 polyhedron 1.0 $NX
 run ar2 polyhedron 2.0 $NX

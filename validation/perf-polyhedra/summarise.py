@@ -52,6 +52,61 @@ def runs(name):
     return out
 
 
+def scaling():
+    """run.sh --scaling: cost per particle-step against the number of grains (same bed height)."""
+    names = sorted({f[:-len(".screen")] for f in os.listdir(work) if f.endswith(".screen")},
+                   key=lambda n: (n.split("_")[0], int(n.split("_")[1])))
+    rows = [r for n in names for r in runs(n)]
+    for r in rows:
+        r["kind"] = r["run"].split("_")[0]
+    sph = {r["n"]: r for r in rows if r["kind"] == "sphere"}
+    for r in rows:
+        s = sph.get(r["n"])
+        r["ratio_loop"] = r["us_per_ps"] / s["us_per_ps"] if s else float("nan")
+        r["overlaps_per_grain"] = r["overlaps"] / r["n"]
+    keys = ["run", "kind", "n", "steps", "loop", "pair", "us_per_ps", "pair_us_per_ps", "ratio_loop",
+            "neigh", "overlaps", "overlaps_per_grain", "us_per_contact", "rss_mb", "ke_settled", "ke_end", "load"]
+    with open(os.path.join(res, "scaling.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(keys)
+        for r in rows:
+            w.writerow([r[k] for k in keys])
+    stamp = open(os.path.join(res, "scaling_stamp.txt")).read()
+    md = ["# perf-polyhedra: cost against the number of grains (run.sh --scaling)", "", "```", stamp.strip(), "```", "",
+          "| scene | grains | loop us/particle-step | pair us/particle-step | polyhedra / spheres | bounding overlaps per grain | pair us per overlap-pair-step | peak RSS MB | load |",
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        md.append(f"| {'spheres hertz/mindlin' if r['kind'] == 'sphere' else 'AR 1.0 fast'} | {r['n']} | {r['us_per_ps']:.3f} | "
+                  f"{r['pair_us_per_ps']:.3f} | {r['ratio_loop']:.1f} | {r['overlaps_per_grain']:.2f} | {r['us_per_contact']:.3f} | "
+                  f"{r['rss_mb']:.0f} | {r['load']} |")
+    for kind in ("sphere", "ar1"):
+        k = [r for r in rows if r["kind"] == kind]
+        if len(k) >= 2:
+            lo, hi = k[0], k[-1]
+            md.append("")
+            md.append(f"{kind}: {lo['n']} -> {hi['n']} grains ({hi['n'] / lo['n']:.0f}x): cost per particle-step "
+                      f"x{hi['us_per_ps'] / lo['us_per_ps']:.2f} (1.00 = linear in the number of grains)")
+    open(os.path.join(res, "scaling.md"), "w").write("\n".join(md) + "\n")
+    print("\n".join(md))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for kind, lab in (("sphere", "spheres, hertz/mindlin"), ("ar1", "25-corner polyhedra AR 1.0, detection fast")):
+        k = [r for r in rows if r["kind"] == kind]
+        ax.loglog([r["n"] for r in k], [r["us_per_ps"] for r in k], "o-", label=lab)
+    ax.set_xlabel("grains (bed of 20 layers)")
+    ax.set_ylabel("loop time per particle-step [us]")
+    ax.set_title("cost against size (flat = linear)\n" + stamp.strip(), fontsize=6)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(res, "scaling.png"), dpi=120)
+    sys.exit(0)
+
+
+if "--scaling" in sys.argv:
+    scaling()
 rows = []
 for name in ("sphere", "ar1", "ar2", "ar1half"):
     if os.path.exists(os.path.join(work, name + ".screen")):
