@@ -52,6 +52,19 @@ def runs(name):
     return out
 
 
+def write_table(rows, keys, csv_name, stamp_name, title, header):
+    """rows -> results/<csv_name> (keys as columns); returns the stamp and the markdown head."""
+    with open(os.path.join(res, csv_name), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(keys)
+        for r in rows:
+            w.writerow([r[k] for k in keys])
+    stamp = open(os.path.join(res, stamp_name)).read()
+    return stamp, [title, "", "```", stamp.strip(), "```", "", "| " + " | ".join(header) + " |",
+                   "|---" * sum(1 for h in header if h.startswith("scene") or h == "method") +
+                   "|---:" * sum(1 for h in header if not (h.startswith("scene") or h == "method")) + "|"]
+
+
 def scaling():
     """run.sh --scaling: cost per particle-step against the number of grains (same bed height)."""
     names = sorted({f[:-len(".screen")] for f in os.listdir(work) if f.endswith(".screen")},
@@ -66,15 +79,10 @@ def scaling():
         r["overlaps_per_grain"] = r["overlaps"] / r["n"]
     keys = ["run", "kind", "n", "steps", "loop", "pair", "us_per_ps", "pair_us_per_ps", "ratio_loop",
             "neigh", "overlaps", "overlaps_per_grain", "us_per_contact", "rss_mb", "ke_settled", "ke_end", "load"]
-    with open(os.path.join(res, "scaling.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys)
-        for r in rows:
-            w.writerow([r[k] for k in keys])
-    stamp = open(os.path.join(res, "scaling_stamp.txt")).read()
-    md = ["# perf-polyhedra: cost against the number of grains (run.sh --scaling)", "", "```", stamp.strip(), "```", "",
-          "| scene | grains | loop us/particle-step | pair us/particle-step | polyhedra / spheres | bounding overlaps per grain | pair us per overlap-pair-step | peak RSS MB | load |",
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    stamp, md = write_table(rows, keys, "scaling.csv", "scaling_stamp.txt",
+                            "# perf-polyhedra: cost against the number of grains (run.sh --scaling)",
+                            ["scene", "grains", "loop us/particle-step", "pair us/particle-step", "polyhedra / spheres",
+                             "bounding overlaps per grain", "pair us per overlap-pair-step", "peak RSS MB", "load"])
     for r in rows:
         md.append(f"| {'spheres hertz/mindlin' if r['kind'] == 'sphere' else 'AR 1.0 fast'} | {r['n']} | {r['us_per_ps']:.3f} | "
                   f"{r['pair_us_per_ps']:.3f} | {r['ratio_loop']:.1f} | {r['overlaps_per_grain']:.2f} | {r['us_per_contact']:.3f} | "
@@ -118,15 +126,11 @@ for r in rows:
 keys = ["run", "method", "n", "steps", "loop", "pair", "us_per_ps", "pair_us_per_ps", "ratio_loop",
         "ratio_pair", "neigh", "within_skin", "overlaps", "narrow_share", "us_per_contact", "rss_mb",
         "ke_settled", "ke_end", "load"]
-with open(os.path.join(res, "benchmark.csv"), "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(keys)
-    for r in rows:
-        w.writerow([r[k] for k in keys])
-stamp = open(os.path.join(res, "stamp.txt")).read()
-md = ["# perf-polyhedra results", "", "```", stamp.strip(), "```", "",
-      "| scene | method | grains | loop us/particle-step | pair us/particle-step | loop ratio vs spheres | pair ratio | neighbour pairs | bounding overlaps (reach narrow phase) | share | pair us per overlap-pair-step | peak RSS MB | load |",
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+stamp, md = write_table(rows, keys, "benchmark.csv", "stamp.txt", "# perf-polyhedra results",
+                        ["scene", "method", "grains", "loop us/particle-step", "pair us/particle-step",
+                         "loop ratio vs spheres", "pair ratio", "neighbour pairs",
+                         "bounding overlaps (reach narrow phase)", "share", "pair us per overlap-pair-step",
+                         "peak RSS MB", "load"])
 for r in rows:
     md.append(f"| {r['run']} | {r['method'] if r['run'] != 'sphere' else 'hertz/mindlin'} | {r['n']} | {r['us_per_ps']:.3f} | {r['pair_us_per_ps']:.3f} | "
               f"{r['ratio_loop']:.1f} | {r['ratio_pair']:.1f} | {r['neigh']} | {r['overlaps']} | {r['narrow_share']:.2f} | "
