@@ -10,6 +10,11 @@ strict = "--strict" in sys.argv
 loads = dict(l.split() for l in open(os.path.join(work, "loads.txt")))
 
 
+def cpu_share(name):  # share of a core the whole process got (the machine is shared)
+    m = re.search(r"Percent of CPU this job got: (\d+)%", open(os.path.join(work, name + ".time")).read())
+    return int(m.group(1)) if m else None
+
+
 def runs(name):
     text = open(os.path.join(work, name + ".screen")).read()
     rss = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)",
@@ -77,23 +82,28 @@ def scaling():
         s = sph.get(r["n"])
         r["ratio_loop"] = r["us_per_ps"] / s["us_per_ps"] if s else float("nan")
         r["overlaps_per_grain"] = r["overlaps"] / r["n"]
+        # the share of a core the whole process got (settling and start-up included): below ~90 %
+        # in a long run, other jobs took the core and the wall-clock figures are inflated
+        r["cpu_pct"] = cpu_share(r["run"])
     keys = ["run", "kind", "n", "steps", "loop", "pair", "us_per_ps", "pair_us_per_ps", "ratio_loop",
-            "neigh", "overlaps", "overlaps_per_grain", "us_per_contact", "rss_mb", "ke_settled", "ke_end", "load"]
+            "neigh", "overlaps", "overlaps_per_grain", "us_per_contact", "rss_mb", "cpu_pct",
+            "ke_settled", "ke_end", "load"]
     stamp, md = write_table(rows, keys, "scaling.csv", "scaling_stamp.txt",
                             "# perf-polyhedra: cost against the number of grains (run.sh --scaling)",
                             ["scene", "grains", "loop us/particle-step", "pair us/particle-step", "polyhedra / spheres",
-                             "bounding overlaps per grain", "pair us per overlap-pair-step", "peak RSS MB", "load"])
+                             "bounding overlaps per grain", "pair us per overlap-pair-step", "peak RSS MB",
+                             "CPU % of the process", "load"])
     for r in rows:
         md.append(f"| {'spheres hertz/mindlin' if r['kind'] == 'sphere' else 'AR 1.0 fast'} | {r['n']} | {r['us_per_ps']:.3f} | "
                   f"{r['pair_us_per_ps']:.3f} | {r['ratio_loop']:.1f} | {r['overlaps_per_grain']:.2f} | {r['us_per_contact']:.3f} | "
-                  f"{r['rss_mb']:.0f} | {r['load']} |")
+                  f"{r['rss_mb']:.0f} | {r['cpu_pct']} | {r['load']} |")
     for kind in ("sphere", "ar1"):
         k = [r for r in rows if r["kind"] == kind]
         if len(k) >= 2:
             lo, hi = k[0], k[-1]
             md.append("")
             md.append(f"{kind}: {lo['n']} -> {hi['n']} grains ({hi['n'] / lo['n']:.0f}x): cost per particle-step "
-                      f"x{hi['us_per_ps'] / lo['us_per_ps']:.2f} (1.00 = linear in the number of grains)")
+                      f"x{hi['us_per_ps'] / lo['us_per_ps']:.2f} (wall clock; 1.00 = linear in the number of grains)")
     open(os.path.join(res, "scaling.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))
     import matplotlib
@@ -171,9 +181,6 @@ if os.path.exists(yade_out):  # run.sh --yade: the peer comparison on the settle
         comp.append(c)
     comp.append(yrow)
 
-    def cpu_share(name):  # share of a core the whole process got (the machine is shared)
-        m = re.search(r"Percent of CPU this job got: (\d+)%", open(os.path.join(work, name + ".time")).read())
-        return int(m.group(1)) if m else None
     for c, name in zip(comp, ("sphere", "ar1", "ar1", "yade")):
         c["cpu_pct"] = cpu_share(name)
     for c in comp:
