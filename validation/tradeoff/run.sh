@@ -24,9 +24,11 @@ export TRADE_RESULTS="${TRADE_RESULTS:-$HERE/results}"
 mkdir -p "$TRADE_RESULTS"
 # a copy of the executable: a relink during the run cannot mix binaries
 cp "$LIGGGHTS_IDEM" "$TRADE_WORKDIR/liggghts-idem"; export LIGGGHTS_IDEM="$TRADE_WORKDIR/liggghts-idem"
+# asked before stamp.txt is rewritten (it lies under validation/ itself)
+dirty="$(git -C "$SRC" diff --quiet HEAD -- liggghts-plugins foam-coupler cases validation 2>/dev/null || echo ' (+ uncommitted changes)')"
 {
     echo "date: $(date -u '+%Y-%m-%d %H:%M UTC')"
-    echo "commit: $(git -C "$SRC" rev-parse --short HEAD)$(git -C "$SRC" diff --quiet HEAD -- liggghts-plugins foam-coupler cases validation 2>/dev/null || echo ' (+ uncommitted changes)')"
+    echo "commit: $(git -C "$SRC" rev-parse --short HEAD)$dirty"
     echo "machine: $(uname -n), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), load at start $(cut -d' ' -f1 /proc/loadavg)"
     echo "mode: ${*:-full}"
 } > "$TRADE_RESULTS/stamp.txt"
