@@ -11,7 +11,11 @@ Description
     directions on a Fibonacci spiral, so every point stands for the same volume);
     each point gives 1/N of the volume to the cell it lies in. Points outside
     this processor's cells give their share to the centre cell, so the volume
-    is conserved. With radiusFactor 1 the ball is the equivalent sphere (a
+    is conserved. A ball that lies behind every face of its centre cell (the
+    face's plane farther than the ball radius plus the face's warp) gives the
+    whole volume to that cell at once: every sample point would land there, so
+    the result is the same and the N point-location tests are skipped (the
+    fines of the suffusion scene, 0.5-1.3 mm in 12 mm cells, nearly always). With radiusFactor 1 the ball is the equivalent sphere (a
     polyhedron's bounding sphere is not sent; radiusFactor = bounding/equivalent
     radius approximates it).
 
@@ -56,6 +60,13 @@ class divided
 
     //- Ball radius over the equivalent radius
     scalar radiusFactor_;
+
+    //- Per face: the largest distance of its points from its mean plane
+    scalarField faceWarp_;
+
+    //- True if the ball (x, R) lies behind every face plane of cell c, each
+    //  by more than the face's warp
+    bool ballInsideCell(const point& x, const scalar R, const label c) const;
 
 public:
 
