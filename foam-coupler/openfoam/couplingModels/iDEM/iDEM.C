@@ -416,6 +416,8 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
     const bool haveShapes = channel_->fields().contains(ex::Field::ShapeId);
     const label capacity = channel_->capacity();
     if (label(cellHint_.size()) < capacity) cellHint_.resize(capacity, -1);
+    if (label(placed_.size()) < capacity) placed_.resize(capacity);
+    nextPlacedShares_.clear();
 
     tags_.clear();
     volumes_.clear();
@@ -427,8 +429,13 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
         if (!presence.contains(tag)) continue;
         const point x = toVector(pos[tag]);
         label& hint = cellHint_[tag - 1];
+        lastPlacement& last = placed_[tag - 1];
+        const bool still =
+            hint >= 0 && last.exchange == exchanges_ - 1 && last.count > 0
+         && pos[tag].x == last.position.x && pos[tag].y == last.position.y
+         && pos[tag].z == last.position.z && deq[tag] == last.diameter;
         label cell = -1;
-        if (hint >= 0 && hint < mesh.nCells() && mesh.pointInCell(x, hint))
+        if (still || (hint >= 0 && hint < mesh.nCells() && mesh.pointInCell(x, hint)))
         {
             cell = hint;
         }
@@ -454,10 +461,28 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
         }
         tags_.append(tag);
         volumes_.append(vol[tag]);
-        first_.append(weights_.size());
-        voidFraction_->shares(x, deq[tag], cell, search_, weights_);
+        const label from = weights_.size();
+        first_.append(from);
+        if (still)
+        {
+            for (label k = last.start; k < last.start + last.count; ++k)
+            {
+                weights_.append(placedShares_[k]);
+            }
+        }
+        else
+        {
+            voidFraction_->shares(x, deq[tag], cell, search_, weights_);
+        }
+        last.exchange = exchanges_;
+        last.position = pos[tag];
+        last.diameter = deq[tag];
+        last.start = nextPlacedShares_.size();
+        last.count = weights_.size() - from;
+        for (label k = from; k < weights_.size(); ++k) nextPlacedShares_.append(weights_[k]);
     }
     first_.append(weights_.size());
+    placedShares_.swap(nextPlacedShares_);  // keeps both capacities
 
     // 3. Void fraction (eqs. 1-2)
     volScalarField& n = fields_.voidfraction;

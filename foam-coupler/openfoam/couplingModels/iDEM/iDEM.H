@@ -157,6 +157,23 @@ class iDEM
         DynamicList<label> first_;
         DynamicList<cellWeight> weights_;
 
+    // A particle that has not moved since the last exchange (a frozen skeleton) keeps its
+    // cell and its shares as the void-fraction model gave them (before any spreading)
+
+        //- Per tag: the exchange that last placed it, its centre and diameter then, and
+        //  where its shares lie in placedShares_
+        struct lastPlacement
+        {
+            label exchange = -1;
+            ::idem::exchange::Vec3 position{0, 0, 0};
+            scalar diameter = 0;
+            label start = 0;
+            label count = 0;
+        };
+        std::vector<lastPlacement> placed_;
+        DynamicList<cellWeight> placedShares_;
+        DynamicList<cellWeight> nextPlacedShares_;
+
 
     // Private Member Functions
 
