@@ -297,7 +297,11 @@ void FixCoupleFoam::exchange() {
     channel_->endWrite(written);
 
     const std::optional<ex::StepStamp> cfd = channel_->awaitPeer();
-    if (!cfd) {
+    // Every rank must take the same branch (the next exchange starts with a collective):
+    // the channel makes them see the same answer; agreeing here keeps that true by design.
+    int answered = cfd ? 1 : 0, everywhere = 0;
+    MPI_Allreduce(&answered, &everywhere, 1, MPI_INT, MPI_MIN, world);
+    if (!everywhere) {
       coupled_ = false;
       if (comm->me == 0)
         error->warning(FLERR, ("fix couple/foam: the CFD side finished" + at +

@@ -666,7 +666,11 @@ bool SharedMemoryChannel::waitFor(std::atomic<std::uint32_t>& word, Ready ready,
     if (ready()) return true;
     beat();
     try {
-      if (checkSide(watched, waitingFor)) return false;
+      // A side that finished may have published what we wait for just before (its last
+      // answer, then finish()): `finished` is final and seen after that store, so ask
+      // again. Without this two DEM ranks could disagree on whether the last exchange was
+      // answered, and part them in their next collective call.
+      if (checkSide(watched, waitingFor)) return ready();
       if (deadlineNs > 0 && monotonicNs() > deadlineNs) {
         throw PeerFailure(self() + ": gave up after " +
                               seconds(options_.stallTimeout.count() * kNsPerMs) + " " + waitingFor +
