@@ -9,8 +9,8 @@
 # and analysis/. NAME VALUE pairs override variables of dem/in.suffusion (e.g. TEND 1.0).
 # Environment: SHAPES ("sphere polyhedron"; tokens sphere, polyhedron (aspect ratio AR, folder
 # polyhedron) and polyhedron:X (aspect ratio X, folder poly_arX), e.g. "sphere polyhedron:0.5
-# polyhedron:2.0": several aspect ratios in one run), SCALE (mini | medium | paper; only mini is
-# tested), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
+# polyhedron:2.0": several aspect ratios in one run), SCALE (mini | medium | paper; mini is
+# tested, medium ran once with spheres, paper never), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
 # cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
@@ -31,8 +31,10 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # mini: the defaults of in.suffusion (a 30 mm skeleton, fines 0.3 % of the coarse mass, 0.6 s).
 case "$SCALE" in
   mini)   vars=(); zhi=0.060; samples=16 ;;
-  medium) # untested: the paper's 80 mm skeleton and 40 mm inlet gap, shortened times
-          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.15 TCONS 0.1
+  medium) # the paper's 80 mm skeleton and 40 mm inlet gap, shortened times. TLAYER 0.32: mini's
+          # 0.24 for its 40 mm regions scaled to 54 mm (with 0.15 the sphere plate of layer 4 went
+          # to the slow gain on a collision spike 12 mm above the packing and ended at 17 of 39 N)
+          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1
                 FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
                 TSEAL 0.2 TIN 2.0 TEND 4.0 INLETGAP 0.036 INLETH 0.008); zhi=0.144; samples=64 ;;
   paper)  # untested: the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s)
@@ -120,7 +122,13 @@ EOF
     echo "variable AR index $ar"
     echo "variable CASE index $here/dem"
     echo "variable OUT index $d/results"
-    for ((i = 0; i < ${#vars[@]}; i += 2)); do echo "variable ${vars[i]} index ${vars[i+1]}"; done
+    # each variable once, its last value: LIGGGHTS keeps the first definition of an `index`
+    # variable, so a command-line override of a variable the scale sets (e.g. TEND with
+    # SCALE=medium) would otherwise reach only run.sh's own value() (the CFD endTime), not the DEM
+    for ((i = 0; i < ${#vars[@]}; i += 2)); do
+      for ((j = i + 2; j < ${#vars[@]}; j += 2)); do [[ "${vars[j]}" == "${vars[i]}" ]] && continue 2; done
+      echo "variable ${vars[i]} index ${vars[i+1]}"
+    done
     # stage 3 restarts from stage 2's files (restart files carry the polyhedra's orientations
     # and the contact histories); SPLIT_POLY=0 runs the polyhedra's stages in one process
     if [[ "$split" == 1 ]]; then echo "variable FROM index 3"; else echo "variable FROM index 1"; fi
