@@ -435,7 +435,14 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
          && pos[tag].x == last.position.x && pos[tag].y == last.position.y
          && pos[tag].z == last.position.z && deq[tag] == last.diameter;
         label cell = -1;
-        if (still || (hint >= 0 && hint < mesh.nCells() && mesh.pointInCell(x, hint)))
+        if
+        (
+            still
+         || (
+                hint >= 0 && hint < mesh.nCells()
+             && (voidFraction_->insideCell(x, 0, hint) || mesh.pointInCell(x, hint))
+            )
+        )
         {
             cell = hint;
         }

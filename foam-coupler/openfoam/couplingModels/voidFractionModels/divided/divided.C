@@ -28,19 +28,8 @@ Foam::idem::voidFractionModels::divided::divided
 :
     voidFractionModel(typeName, dict, mesh),
     unitPoints_(coeffs_.lookupOrDefault<label>("samples", 64)),
-    radiusFactor_(coeffs_.lookupOrDefault<scalar>("radiusFactor", 1)),
-    faceWarp_(mesh.nFaces(), 0)
+    radiusFactor_(coeffs_.lookupOrDefault<scalar>("radiusFactor", 1))
 {
-    const pointField& pts = mesh.points();
-    forAll(faceWarp_, facei)
-    {
-        const vector n = mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]);
-        const point& c = mesh.faceCentres()[facei];
-        for (const label pointi : mesh.faces()[facei])
-        {
-            faceWarp_[facei] = max(faceWarp_[facei], mag((pts[pointi] - c) & n));
-        }
-    }
     const label N = unitPoints_.size();
     if (N < 1 || !(radiusFactor_ > 0))
     {
@@ -61,26 +50,6 @@ Foam::idem::voidFractionModels::divided::divided
 }
 
 
-bool Foam::idem::voidFractionModels::divided::ballInsideCell
-(
-    const point& x,
-    const scalar R,
-    const label c
-) const
-{
-    const vectorField& Sf = mesh_.faceAreas();
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& owner = mesh_.faceOwner();
-    for (const label facei : mesh_.cells()[c])
-    {
-        // outward unit normal of the face seen from cell c
-        const vector n = (owner[facei] == c ? 1 : -1)*Sf[facei]/mag(Sf[facei]);
-        if (((Cf[facei] - x) & n) <= R + faceWarp_[facei]) return false;
-    }
-    return true;
-}
-
-
 void Foam::idem::voidFractionModels::divided::shares
 (
     const point& x,
@@ -93,7 +62,7 @@ void Foam::idem::voidFractionModels::divided::shares
     const label start = out.size();
     const scalar w = 1.0/unitPoints_.size();
     const scalar R = 0.5*d*radiusFactor_;
-    if (ballInsideCell(x, R, centreCell))
+    if (insideCell(x, R, centreCell))
     {
         out.append(cellWeight{centreCell, 1});
         return;
@@ -103,7 +72,7 @@ void Foam::idem::voidFractionModels::divided::shares
     {
         const point p = x + R*u;
         label cell = centreCell;
-        if (!mesh_.pointInCell(p, centreCell))
+        if (!insideCell(p, 0, centreCell) && !mesh_.pointInCell(p, centreCell))
         {
             cell = search.findCell(p, centreCell, true);
             if (cell < 0) cell = centreCell;   // outside: keep the volume here

@@ -61,12 +61,6 @@ class divided
     //- Ball radius over the equivalent radius
     scalar radiusFactor_;
 
-    //- Per face: the largest distance of its points from its mean plane
-    scalarField faceWarp_;
-
-    //- True if the ball (x, R) lies behind every face plane of cell c, each
-    //  by more than the face's warp
-    bool ballInsideCell(const point& x, const scalar R, const label c) const;
 
 public:
 

@@ -91,7 +91,16 @@ protected:
     //- Maximum number of neighbour sweeps for the excess volume
     const label sweeps_;
 
+    //- Per face: the largest distance of its points from its mean plane
+    scalarField faceWarp_;
+
 public:
+
+    //- True if the ball (x, R) lies behind every face plane of cell c, each by more than
+    //  the face's warp: then x (and the whole ball) is inside c, without OpenFOAM's
+    //  tetrahedral point-in-cell test (R = 0 tests the point). False means "near a face
+    //  or outside": ask mesh.pointInCell.
+    bool insideCell(const point& x, const scalar R, const label c) const;
 
     TypeName("voidFractionModel");
 
