@@ -15,7 +15,8 @@ Description
     face's plane farther than the ball radius plus the face's warp) gives the
     whole volume to that cell at once: every sample point would land there, so
     the result is the same and the N point-location tests are skipped (the
-    fines of the suffusion scene, 0.5-1.3 mm in 12 mm cells, nearly always). With radiusFactor 1 the ball is the equivalent sphere (a
+    fines of the suffusion scene, 0.5-1.3 mm in 12 mm cells, nearly always).
+    With radiusFactor 1 the ball is the equivalent sphere (a
     polyhedron's bounding sphere is not sent; radiusFactor = bounding/equivalent
     radius approximates it).
 
@@ -60,7 +61,6 @@ class divided
 
     //- Ball radius over the equivalent radius
     scalar radiusFactor_;
-
 
 public:
 

@@ -25,12 +25,14 @@ Foam::idem::voidFractionModel::voidFractionModel
     coeffs_(dict.optionalSubDict(type + "Coeffs")),
     minimum_(dict.lookupOrDefault<scalar>("minimum", 0.1)),
     sweeps_(dict.lookupOrDefault<label>("redistributionSweeps", 20)),
+    faceNormal_(mesh.nFaces()),
     faceWarp_(mesh.nFaces(), 0)
 {
     const pointField& pts = mesh.points();
     forAll(faceWarp_, facei)
     {
         const vector n = mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]);
+        faceNormal_[facei] = n;
         const point& c = mesh.faceCentres()[facei];
         for (const label pointi : mesh.faces()[facei])
         {
@@ -299,13 +301,12 @@ bool Foam::idem::voidFractionModel::insideCell
     const label c
 ) const
 {
-    const vectorField& Sf = mesh_.faceAreas();
     const vectorField& Cf = mesh_.faceCentres();
     const labelList& owner = mesh_.faceOwner();
     for (const label facei : mesh_.cells()[c])
     {
         // outward unit normal of the face seen from cell c
-        const vector n = (owner[facei] == c ? 1 : -1)*Sf[facei]/mag(Sf[facei]);
+        const vector n = (owner[facei] == c ? 1 : -1)*faceNormal_[facei];
         if (((Cf[facei] - x) & n) <= R + faceWarp_[facei]) return false;
     }
     return true;

@@ -91,7 +91,9 @@ protected:
     //- Maximum number of neighbour sweeps for the excess volume
     const label sweeps_;
 
-    //- Per face: the largest distance of its points from its mean plane
+    //- Per face: the unit normal (owner -> neighbour) and the largest distance of its
+    //  points from its mean plane, for insideCell
+    vectorField faceNormal_;
     scalarField faceWarp_;
 
 public:
