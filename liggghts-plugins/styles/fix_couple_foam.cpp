@@ -11,6 +11,8 @@
 #include <iomanip>
 #include <string>
 
+#include <sys/resource.h>
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -197,11 +199,39 @@ void FixCoupleFoam::writeShapes() {
   }
 }
 
+namespace {
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+}  // namespace
+
 void FixCoupleFoam::setup(int vflag) {
   if (lastExchange_ < 0) {
     firstStep_ = update->ntimestep;
   }
+  waitSeconds_ = 0.0;
+  cpuAtSetup_ = processCpuSeconds();
   post_force(vflag);
+}
+
+// One line per run for the cost reports (cases/suffusion/analysis/cost.py): the DEM's own work
+// is its loop time less the wait for the fluid; the CPU time does not count the time other jobs
+// took the core (wall-clock loop times on a shared machine do).
+void FixCoupleFoam::post_run() {
+  double mine[2] = {waitSeconds_, processCpuSeconds() - cpuAtSetup_}, all[2] = {0.0, 0.0};
+  MPI_Reduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, 0, world);
+  if (comm->me == 0) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s: run cost: waited %.6g s for the CFD side, CPU time %.6g s (sums over %d "
+                  "rank(s))\n",
+                  kStyle, all[0], all[1], comm->nprocs);
+    if (screen) std::fputs(line, screen);
+    if (logfile) std::fputs(line, logfile);
+  }
 }
 
 void FixCoupleFoam::stop(const std::string& why) {
@@ -296,11 +326,13 @@ void FixCoupleFoam::exchange() {
     }
     channel_->endWrite(written);
 
+    const auto waitStart = std::chrono::steady_clock::now();
     const std::optional<ex::StepStamp> cfd = channel_->awaitPeer();
     // Every rank must take the same branch (the next exchange starts with a collective):
     // the channel makes them see the same answer; agreeing here keeps that true by design.
     int answered = cfd ? 1 : 0, everywhere = 0;
     MPI_Allreduce(&answered, &everywhere, 1, MPI_INT, MPI_MIN, world);
+    waitSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart).count();
     if (!everywhere) {
       coupled_ = false;
       if (comm->me == 0)

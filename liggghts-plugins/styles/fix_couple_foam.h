@@ -35,6 +35,7 @@ class FixCoupleFoam : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_run() override;
   void post_force(int) override;
   double compute_vector(int) override;
   double memory_usage() override;
@@ -65,6 +66,10 @@ class FixCoupleFoam : public Fix {
   double localForce_[3] = {0.0, 0.0, 0.0};
   double globalForce_[3] = {0.0, 0.0, 0.0};
   bigint reducedStep_ = -1;
+  // per run, for the cost of a coupled run: the wall time this rank waited for the CFD side,
+  // and the process CPU time at the run's setup (post_run reports both)
+  double waitSeconds_ = 0.0;
+  double cpuAtSetup_ = 0.0;
 };
 
 }  // namespace LAMMPS_NS
