@@ -37,8 +37,9 @@ case "$SCALE" in
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1
                 FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
                 TSEAL 0.2 TIN 2.0 TEND 4.0 INLETGAP 0.036 INLETH 0.008); zhi=0.144; samples=64 ;;
-  paper)  # untested: the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s)
-          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.15 TCONS 0.1 DT 4.0e-7
+  paper)  # untested: the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s); the
+          # stages 1-2 of medium (the same grains, regions and servo times; 25x the steps)
+          vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1 DT 4.0e-7
                 FREEZE 0 DT3 4.0e-7 CFDEVERY 500 EFINE 1.0e8 FINEFRAC 0.05
                 TSEAL 1.0 TIN 6.0 TEND 12.0 INLETGAP 0.036 INLETH 0.008 CHUNK 5000 NPRINT 5000); zhi=0.144; samples=64 ;;
   *) echo "suffusion: SCALE must be mini, medium or paper (got '$SCALE')" >&2; exit 2 ;;

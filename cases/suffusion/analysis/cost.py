@@ -1,37 +1,51 @@
 #!/usr/bin/python3
-"""cost.py OUTDIR [--quiet] [--shapes ...]: where the time of a suffusion run goes, and what the paper scale
-would cost (issue 5, "Cost and scale").
+"""cost.py OUTDIR [--quiet] [--shapes ...] [--fines-from OUTDIR2]: where the time of a suffusion
+run goes, and what the paper scale would cost (issue 5, "Cost and scale").
 
 Per shape, from the logs the run leaves: wall time per stage (results/timing.txt); DEM steps and
 particle-steps (stage logs; the fines present over time from fines_timeseries.csv); the stage-3
 DEM time split as LIGGGHTS 3.8 prints it (Pair = the narrow phase of the contact detection and
 the contact forces, Neigh = the broad phase: neighbour lists of bounding spheres, Comm, Other =
-integration, walls, the coupling fix and its wait for the fluid side); the fluid solver's own CPU
-time (idemFoam's ExecutionTime; its ClockTime includes waiting for the DEM side); CFD steps and
-cells. The exchange itself is not separable in the logs: its share is the number of exchanges x
-the cost of one exchange measured by validation/perf-exchange (results/exchange_cost.csv).
+integration, walls, the coupling fix and its wait for the fluid side); the DEM's CPU time and
+its wait for the fluid per run (fix couple/foam's "run cost" line; older logs: loop time less
+the fluid's CPU time); the fluid solver's own CPU time (idemFoam's ExecutionTime; its ClockTime
+includes waiting for the DEM side); CFD steps and cells. The exchange itself is not separable in
+the logs: its share is the number of exchanges x the cost of one exchange measured by
+validation/perf-exchange (results/exchange_cost.csv).
 
-The paper-scale estimate scales the measured costs per particle-step (DEM) and per cell-step
-(CFD) to the paper's numbers (Table 3 / section 3.2: 1500 coarse grains, fines 5 % of their mass,
-DEM 4e-7 s, CFD 2e-4 s, 12 s; stages 1-2 as cases/suffusion/run.sh's `paper` scale). It assumes
-the cost per particle-step does not depend on the number of particles (linear-cost neighbour
-search); FREEZE 0 (the paper's moving skeleton) adds the coarse-coarse contacts
-in stage 3 (costed at the moving skeleton's rate of stages 1-2). Writes OUTDIR/analysis/cost.csv and cost.md."""
-import csv, glob, math, os, re, sys
+The paper-scale estimate scales the measured costs to the paper's numbers (Table 3 / section
+3.2: 1500 coarse grains, fines 5 % of their mass, DEM 4e-7 s, CFD 2e-4 s, 12 s; stages 1-2 as
+cases/suffusion/run.sh's `paper` scale): the DEM per particle-step (the moving skeleton at the
+rate of stage 3's sealed run when the run's skeleton moved, else at the stages-1-2 rate, a lower
+bound; the fines at this run's own rate per fine-step), the fluid per CFD step as alpha + beta x
+fines present, fitted over this run (cfd_fit). A run without fines (e.g. SCALE=paper with TEND
+0.02, which ends in the sealed phase) takes the fines' rates and count from --fines-from. It
+assumes costs linear in the particles (linear-cost neighbour search); the bias of each term is
+in cost.md. Writes OUTDIR/analysis/cost.csv and cost.md."""
+import argparse, csv, glob, math, os, re, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "../../.."))
 
 
 def loops(log):
-    """Sum of LIGGGHTS's run blocks in one log: loop time, steps, and the time split."""
-    tot = dict(loop=0.0, steps=0, Pair=0.0, Neigh=0.0, Comm=0.0, Outpt=0.0, Other=0.0, procs=1)
+    """Sum of LIGGGHTS's run blocks in one log: loop time, steps, and the time split; `blocks`:
+    each run's (loop time, steps) in order (stage 3: the sealed run, then the open one)."""
+    tot = dict(loop=0.0, steps=0, Pair=0.0, Neigh=0.0, Comm=0.0, Outpt=0.0, Other=0.0, procs=1, blocks=[])
     if not os.path.exists(log):
         return tot
-    for m in re.finditer(r"Loop time of (\S+) on (\d+) procs for (\d+) steps", open(log, errors="replace").read()):
+    text = open(log, errors="replace").read()
+    prev = 0
+    for m in re.finditer(r"Loop time of (\S+) on (\d+) procs for (\d+) steps", text):
         tot["loop"] += float(m.group(1))
         tot["procs"] = int(m.group(2))
         tot["steps"] += int(m.group(3))
+        # fix couple/foam's line of this run (printed before its Loop time): the wait for the
+        # CFD side and the CPU time, both summed over the ranks; None in older logs
+        c = re.findall(r"couple/foam: run cost: waited (\S+) s for the CFD side, CPU time (\S+) s", text[prev:m.start()])
+        prev = m.end()
+        tot["blocks"].append((float(m.group(1)), int(m.group(3)),
+                              (float(c[-1][0]), float(c[-1][1])) if c else None))
     for key in ("Pair", "Neigh", "Comm", "Outpt", "Other"):
         tot[key] = sum(float(x) for x in re.findall(r"^%s +time \(%%\) = (\S+)" % key, open(log, errors="replace").read(), re.M))
     return tot
@@ -87,6 +101,15 @@ def shape_cost(d):
     ex = [float(x) for x in re.findall(r"ExecutionTime = (\S+) s", cfdlog)]
     cl = [float(x) for x in re.findall(r"ClockTime = (\S+) s", cfdlog)]
     cfd_steps = len(re.findall(r"^Time = ", cfdlog, re.M))
+    cfd_series = [(float(t), float(e)) for t, e in
+                  re.findall(r"^Time = (\S+)\s.*?^ExecutionTime = (\S+) s", cfdlog, re.M | re.S)]
+    inp = open(os.path.join(d, "dem/in.liggghts")).read()
+    m = re.search(r"variable FREEZE index (\S+)", inp)
+    frozen = (m.group(1) if m else "1") != "0"    # in.suffusion's mini default: frozen
+    m = re.search(r"variable FINEFRAC index (\S+)", inp)
+    finefrac = float(m.group(1)) if m else 0.003  # in.suffusion's mini default
+    m = re.search(r"variable TSEAL index (\S+)", inp)
+    tseal = float(m.group(1)) if m else 0.02      # in.suffusion's mini default
     m = re.search(r"^nProcs *: *(\d+)", cfdlog, re.M)
     cfd_procs = int(m.group(1)) if m else 1
     m = re.search(r"nCells: (\d+)", open(os.path.join(d, "cfd/log.blockMesh"), errors="replace").read())
@@ -96,12 +119,18 @@ def shape_cost(d):
     return dict(walls=walls, s1=s1, s2=s2, s3=s3, ps12=(s1["steps"] + s2["steps"]) * ncoarse, ps3=ps3,
                 ncoarse=ncoarse, nfines=nfine_end, cfd_cpu=ex[-1] if ex else math.nan, cfd_procs=cfd_procs,
                 cfd_clock=cl[-1] if cl else math.nan, cfd_steps=cfd_steps, cells=cells,
-                exchange_s=(ec * cfd_steps) if ec is not None else math.nan)
+                exchange_s=(ec * cfd_steps) if ec is not None else math.nan,
+                cfd_series=cfd_series, series=ts, frozen=frozen, tseal=tseal, finefrac=finefrac)
 
 
 # Costs in core-seconds. The DEM side waits while the fluid side computes (they alternate), so
 # its own work is the loop time less about one CFD rank's CPU time, on each of its ranks.
 def dem3_rate(c):
+    """Stage 3's DEM work per particle-step: fix couple/foam's CPU time where the log has it,
+    else the loop time less the fluid's CPU time (wall clock: inflated on a shared machine)."""
+    blocks = c["s3"]["blocks"]
+    if blocks and all(b[2] for b in blocks):
+        return sum(b[2][1] for b in blocks) / c["ps3"]
     return c["s3"]["procs"] * (c["s3"]["loop"] - c["cfd_cpu"]) / c["ps3"]
 
 
@@ -113,18 +142,102 @@ def cfd_rate(c):
     return c["cfd_procs"] * c["cfd_cpu"] / (c["cells"] * c["cfd_steps"])
 
 
+def cfd_fit(c):
+    """idemFoam's CPU per CFD step as alpha + beta x (fines present), least squares over the
+    intervals of fines_timeseries.csv (each interval: its CPU / its steps against its mean fines
+    count; ExecutionTime has a 10 ms grain, the intervals hold many steps). The fluid's cost
+    scales with the particles (void fraction, drag) more than with the cells (the PISO solve of
+    168 cells is ~1 ms a step), so a per-cell-step rate misjudges a scene with other counts.
+    Returns (alpha, beta) in core-s per step and per fine-step, or None if the run is too short."""
+    steps = c["cfd_series"]       # (t, cumulative CPU) per CFD step
+    ts = c["series"]
+    pts = []
+    j = 0
+    for a, b in zip(ts, ts[1:]):
+        t0, t1 = float(a["t"]), float(b["t"])
+        inside = [e for t, e in steps if t0 < t <= t1 + 1e-12]
+        before = [e for t, e in steps if t <= t0 + 1e-12]
+        if len(inside) < 5 or not before:
+            continue
+        cpu = inside[-1] - before[-1]
+        pts.append((0.5 * (int(a["present"]) + int(b["present"])), cpu / len(inside), len(inside)))
+    if len(pts) < 3:
+        return None
+    w = sum(p[2] for p in pts)
+    mx = sum(p[0] * p[2] for p in pts) / w
+    my = sum(p[1] * p[2] for p in pts) / w
+    sxx = sum(p[2] * (p[0] - mx) ** 2 for p in pts)
+    beta = sum(p[2] * (p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else 0.0
+    beta = max(beta, 0.0)
+    alpha = my - beta * mx
+    return c["cfd_procs"] * alpha, c["cfd_procs"] * beta
+
+
+def cfd_cpu_until(c, t):
+    """idemFoam's CPU time up to simulated time t (its last ExecutionTime at or before t)."""
+    before = [e for tt, e in c["cfd_series"] if tt <= t + 1e-12]
+    return before[-1] if before else 0.0
+
+
+def dem3_skeleton_rate(c):
+    """The moving skeleton's core-s per grain-step in stage 3: the sealed run (no fines yet, the
+    first run of stage 3) less the fluid's CPU over it, when the skeleton moves (FREEZE 0). A
+    frozen skeleton (mini) is not integrated: then the stages-1-2 rate stands in, a lower bound
+    (stage 1 deposits loose grains with few contacts; the consolidated skeleton has ~5 per grain:
+    at the paper's step, 0.70 against 0.29 core-us per grain-step for spheres, 2026-12-13)."""
+    if c["frozen"] or not c["s3"]["blocks"]:
+        return dem12_rate(c), "stages 1-2 (lower bound)"
+    loop, steps, cost = c["s3"]["blocks"][0]
+    work = cost[1] if cost else c["s3"]["procs"] * (loop - cfd_cpu_until(c, c["tseal"]))
+    return max(work, 0.0) / (c["ncoarse"] * steps), "stage 3 sealed" + (", CPU time" if cost else "")
+
+
+def dem3_fine_rate(c):
+    """The DEM's stage-3 core-s per fine-step: its work after the filters opened less the
+    skeleton's share (a moving skeleton at dem3_skeleton_rate; a frozen one is not integrated and
+    its own pairs are skipped), over the fines' particle-steps; nan in a run without fines."""
+    blocks = c["s3"]["blocks"]
+    loop, steps = sum(b[0] for b in blocks[1:]), sum(b[1] for b in blocks[1:])
+    if blocks[1:] and all(b[2] for b in blocks[1:]):
+        work = sum(b[2][1] for b in blocks[1:])
+    else:
+        work = c["s3"]["procs"] * (loop - (c["cfd_cpu"] - cfd_cpu_until(c, c["tseal"])))
+    if not c["frozen"]:
+        work -= dem3_skeleton_rate(c)[0] * c["ncoarse"] * steps
+    fine_steps = c["ps3"] - c["ncoarse"] * c["s3"]["steps"]
+    return max(work, 0.0) / fine_steps if fine_steps > 0 else math.nan
+
+
 # the paper's scene (Table 3, sect. 3.2; cases/suffusion/run.sh `paper`): grains, steps, cells
-PAPER = dict(ncoarse=1500, dt=4e-7, t_end=12.0, cfd_dt=2e-4, t_stage12=4 * 0.15 + 0.1,
+# (t_stage12: the longest servo times, 4 layers x TLAYER 0.32 + TCONS 0.1; the servo may stop earlier)
+PAPER = dict(ncoarse=1500, dt=4e-7, t_end=12.0, cfd_dt=2e-4, t_stage12=4 * 0.32 + 0.1,
              cells=12 * round((0.144 + 0.024) / 0.012), t_in=(1.0, 7.0))
 
 
+FINES_FROM = {}   # shape -> shape_cost of the --fines-from run
+
+
 def main():
-    out = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("out", help="the OUTDIR of cases/suffusion/run.sh")
+    ap.add_argument("--quiet", action="store_true", help="write cost.md/.csv, print only the estimate")
+    ap.add_argument("--shapes", nargs="*", help="run.sh's SHAPES tokens or folder names (default: those present)")
+    ap.add_argument("--fines-from", metavar="OUTDIR",
+                    help="take the fines' rates (DEM per fine-step, fluid per fine) and the fines count of the "
+                         "paper estimate from this other run of the same shapes: for a short run without fines, "
+                         "e.g. SCALE=paper with TEND 0.02, costed with a mini or medium run's fines")
+    a = ap.parse_args()
+    out = a.out
     # shapes: run.sh's SHAPES tokens or folder names (polyhedron:X is the folder poly_arX)
-    shapes = [a for a in sys.argv[sys.argv.index("--shapes") + 1:] if not a.startswith("--")] if "--shapes" in sys.argv else \
+    shapes = a.shapes if a.shapes else \
         [s for s in ["sphere", "polyhedron"] + sorted(os.path.basename(p) for p in glob.glob(os.path.join(out, "poly_ar*")))
          if os.path.isdir(os.path.join(out, s))]
     shapes = ["poly_ar" + s.split(":", 1)[1] if s.startswith("polyhedron:") else s for s in shapes]
+    if a.fines_from:
+        for s in shapes:
+            if not os.path.isdir(os.path.join(a.fines_from, s)):
+                sys.exit("cost.py: --fines-from %s has no folder %s (its shapes must be this run's)" % (a.fines_from, s))
+            FINES_FROM[s] = shape_cost(os.path.join(a.fines_from, s))
     os.makedirs(os.path.join(out, "analysis"), exist_ok=True)
     load = open("/proc/loadavg").read().split()[:3]
     rows, md = [], ["# Cost of the suffusion run (cases/suffusion/analysis/cost.py)", "",
@@ -149,7 +262,10 @@ def main():
              lambda c, k=key: "%.1f (%.0f %%)" % (c["s3"][k], 100 * c["s3"][k] / c["s3"]["loop"]) if c["s3"]["loop"] else "?")
     line("fluid solve: idemFoam CPU (ExecutionTime) [s]", lambda c: "%.1f" % c["cfd_cpu"])
     line("exchange: CFD steps x one measured exchange [s]", lambda c: "%.3f" % c["exchange_s"])
-    line("DEM cost stage 3 [core-s per particle-step] (ranks x (loop time less the wait for the fluid))",
+    line("stage 3 DEM: CPU time / waited for the fluid [s] (fix couple/foam, sums over the ranks)",
+         lambda c: "%.1f / %.1f" % (sum(b[2][1] for b in c["s3"]["blocks"]), sum(b[2][0] for b in c["s3"]["blocks"]))
+         if c["s3"]["blocks"] and all(b[2] for b in c["s3"]["blocks"]) else "not in this log")
+    line("DEM cost stage 3 [core-s per particle-step] (CPU time, else ranks x (loop time less the fluid's CPU))",
          lambda c: "%.3g" % dem3_rate(c))
     line("DEM cost stages 1-2 [core-s per particle-step]", lambda c: "%.3g" % dem12_rate(c))
     line("CFD cost [core-s per cell-step]", lambda c: "%.3g" % cfd_rate(c))
@@ -157,34 +273,57 @@ def main():
     # (paper fines fraction 0.05 / this run's)
     ff = None
     for s in shapes:
-        v = open(os.path.join(out, s, "dem/in.liggghts")).read()
-        m = re.search(r"variable FINEFRAC index (\S+)", v)
-        ff = float(m.group(1)) if m else 0.003     # in.suffusion's mini default
+        ff = C[s]["finefrac"]
     md += ["", "## Estimate for the `paper` scale", "",
            "From the measured costs per particle-step and per cell-step above, scaled to the paper's",
            "%d coarse grains, fines at 5 %% of their mass (here %.3g %%: fines per coarse grain x %.3g), DEM step %g s,"
            % (PAPER["ncoarse"], 100 * ff, 0.05 / ff, PAPER["dt"]),
            "CFD step %g s, %g s of suffusion, fines entering between %g and %g s, %g s of skeleton"
            % (PAPER["cfd_dt"], PAPER["t_end"], PAPER["t_in"][0], PAPER["t_in"][1], PAPER["t_stage12"]),
-           "generation and consolidation, %d cells. In stage 3 the paper's skeleton moves (FREEZE 0): its" % PAPER["cells"],
-           "grains are costed at the stages-1-2 rate (a moving, loaded skeleton), the fines at this run's",
-           "stage-3 rate (fines in a frozen skeleton; at 5 % the fines touch each other more: a lower bound",
-           "for them). One core, cost linear in the number of particles.", "",
+           "generation and consolidation, %d cells. Stage 3: the paper's skeleton moves (FREEZE 0): its" % PAPER["cells"],
+           "grains at the rate of this run's sealed phase if its skeleton moved (else the stages-1-2 rate, a",
+           "lower bound: few contacts while the layers are deposited); the fines at this run's own rate per",
+           "fine-step (its DEM work less the skeleton's, over the fines' steps). That rate mixes fines in",
+           "flight (cheap) and fines in contact in the proportion of this run: the paper's fines spend most",
+           "of their 12 s in the skeleton or on the filter, so a run whose fines are mostly in flight",
+           "(`medium`: 4 s, 36 mm of clear fluid to cross) gives a lower bound, one whose fines settle at",
+           "once (`mini`: the inlet 1-9 mm above the filter) a closer one. The fluid: idemFoam's CPU per",
+           "CFD step fitted as alpha + beta x fines present over this run (its cost follows the particles,",
+           "not the cells); alpha scaled by the paper's coarse grains / this run's (the skeleton's and the",
+           "cells' share; a frozen skeleton's void-fraction shares are reused, so a `mini` alpha is low).",
+           "One core each, cost linear in the number of particles.", "",
            "| | " + " | ".join(shapes) + " |", "|---|" + "---|" * len(shapes)]
     est = {}
     for s in shapes:
         c = C[s]
         nf = c["nfines"] * PAPER["ncoarse"] / c["ncoarse"] * 0.05 / ff
+        if s in FINES_FROM:   # the other run's fines per coarse grain at its FINEFRAC
+            o = FINES_FROM[s]
+            nf = o["nfines"] * PAPER["ncoarse"] / o["ncoarse"] * 0.05 / o["finefrac"]
         # mean fines present: 0 until 1 s, growing to nf at 7 s, nf to 12 s
         t0, t1 = PAPER["t_in"]
         mean_f = nf * (0.5 * (t1 - t0) + (PAPER["t_end"] - t1)) / PAPER["t_end"]
         steps3 = PAPER["t_end"] / PAPER["dt"]
-        c3, c12 = dem3_rate(c), dem12_rate(c)    # frozen skeleton + fines; moving, loaded skeleton
-        dem3 = (c12 * PAPER["ncoarse"] + c3 * mean_f) * steps3
+        c3f, c12, (csk, csk_from) = dem3_fine_rate(c), dem12_rate(c), dem3_skeleton_rate(c)
+        if s in FINES_FROM:                  # --fines-from: the fines' rates of another run
+            c3f = dem3_fine_rate(FINES_FROM[s])
+        dem3 = (csk * PAPER["ncoarse"] + c3f * mean_f) * steps3
         dem12 = c12 * PAPER["t_stage12"] / PAPER["dt"] * PAPER["ncoarse"]
-        cfd = cfd_rate(c) * PAPER["cells"] * PAPER["t_end"] / PAPER["cfd_dt"]
-        est[s] = dict(nf=nf, dem3=dem3, dem12=dem12, cfd=cfd)
+        fit = cfd_fit(c)
+        cfd_steps = PAPER["t_end"] / PAPER["cfd_dt"]
+        if fit:
+            alpha, beta = fit
+            if s in FINES_FROM and cfd_fit(FINES_FROM[s]):
+                beta = cfd_fit(FINES_FROM[s])[1]
+            cfd = (alpha * PAPER["ncoarse"] / c["ncoarse"] + beta * mean_f) * cfd_steps
+        else:   # too short a run to fit: per cell-step
+            alpha = beta = math.nan
+            cfd = cfd_rate(c) * PAPER["cells"] * cfd_steps
+        est[s] = dict(nf=nf, dem3=dem3, dem12=dem12, cfd=cfd, c3f=c3f, alpha=alpha, beta=beta, csk=csk, csk_from=csk_from)
     for name, f in (("fines", lambda e: "%.0f" % e["nf"]),
+                    ("DEM rate of the skeleton in stage 3 [core-µs per grain-step] (from)", lambda e: "%.3g (%s)" % (1e6 * e["csk"], e["csk_from"])),
+                    ("DEM rate of a fine in stage 3 [core-µs per fine-step]", lambda e: "%.3g" % (1e6 * e["c3f"])),
+                    ("fluid per CFD step: alpha [ms] + beta [µs] x fines", lambda e: "%.1f + %.2f" % (1e3 * e["alpha"], 1e6 * e["beta"])),
                     ("DEM stages 1-2 [core-hours]", lambda e: "%.1f" % (e["dem12"] / 3600)),
                     ("DEM stage 3 [core-hours]", lambda e: "%.0f" % (e["dem3"] / 3600)),
                     ("CFD [core-hours]", lambda e: "%.2f" % (e["cfd"] / 3600)),
@@ -198,7 +337,7 @@ def main():
         w.writerow(["quantity"] + shapes)
         w.writerows(rows)
     open(os.path.join(out, "analysis", "cost.md"), "w").write("\n".join(md) + "\n")
-    if "--quiet" not in sys.argv:
+    if not a.quiet:
         print("\n".join(md))
     print("suffusion: the paper scale would take about %s on one core, estimated from this run (%s)"
           % (", ".join("%s %.0f core-hours" % (s, (est[s]["dem12"] + est[s]["dem3"] + est[s]["cfd"]) / 3600) for s in shapes),
