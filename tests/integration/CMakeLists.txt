@@ -3,7 +3,10 @@
 # and $IDEMFOAM and must exit non-zero when a check fails, printing what was compared with what
 # (exit 77 = skipped). Folders named idemfoam_* need idemFoam (label `foam` too); coupled_* and
 # suffusion_* need both programs (labels `foam` and `coupled`); the others need liggghts-idem.
-# Folders without run.sh (idemfoam_lib) hold shared helpers.
+# Folders without run.sh (idemfoam_lib) hold shared helpers. The folders of IDEM_LONG_TESTS take
+# longer than CI's budget allows: label `long` too (tests/run.sh leaves them out unless
+# IDEM_LONG_TESTS=1), timeout 1800 s.
+set(IDEM_LONG_TESTS suffusion_quasi_spheres)
 set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;IDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=/usr/share/openfoam")
 if(TARGET liggghts-idem)
   list(APPEND _env "LIGGGHTS_IDEM=$<TARGET_FILE:liggghts-idem>")
@@ -34,10 +37,15 @@ foreach(dir ${IDEM_INTEGRATION_DIRS})
     endif()
     set(_labels "integration")
   endif()
+  set(_timeout 600)
+  if(name IN_LIST IDEM_LONG_TESTS)
+    list(APPEND _labels long)
+    set(_timeout 1800)
+  endif()
   add_test(NAME integration.${name} COMMAND bash ${dir}/run.sh
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(integration.${name} PROPERTIES LABELS "${_labels}" SKIP_RETURN_CODE 77
-                       TIMEOUT 600 ENVIRONMENT "${_env}")
+                       TIMEOUT ${_timeout} ENVIRONMENT "${_env}")
 endforeach()
 
 # The suffusion analysis modules on synthetic data with known answers (python only, ~1 s):
