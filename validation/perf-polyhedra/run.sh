@@ -12,6 +12,10 @@
 # --scaling: instead, spheres and AR 1.0 polyhedra (detection fast only) on beds of the same
 # height (NZ 20) and NX = SCALING_NX (default 7 10 20 50: 980 to 50 000 grains); writes
 # results/scaling.{md,csv,png} (about 40 min on one core for the default sizes).
+# --ranks: instead, spheres and AR 1.0 polyhedra (fast only) on one bed (NX = RANKS_NX, default
+# 14: 3920 grains) on 1 and on 2 MPI ranks (the same settling and timed steps, the box split in
+# two); writes results/ranks.{md,csv}: speed-up and parallel efficiency (about 12 min; needs two
+# idle cores).
 # Env: LIGGGHTS_EXE (default build tree, copied first), PERF_WORKDIR (new /tmp dir),
 # PERF_RESULTS (default results/ here), YADE_NRELAX / YADE_NSTEP (full 100 / 100, quick 50 / 50),
 # YADE_VERLET, YADE_TRACE (see yade/bench.py).
@@ -27,11 +31,11 @@ RES="${PERF_RESULTS:-$HERE/results}"
 mkdir -p "$WORK" "$RES"
 cp "$SRC" "$WORK/liggghts-idem"
 cp "$HERE"/*.styles "$HERE"/*.walls "$HERE"/*.second "$WORK/"
-QUICK=0; STRICT=0; YADE=0; SCALING=0
+QUICK=0; STRICT=0; YADE=0; SCALING=0; RANKS=0
 for a in "$@"; do
   case "$a" in
-    --quick) QUICK=1 ;; --strict) STRICT=1 ;; --yade) YADE=1 ;; --scaling) SCALING=1 ;;
-    *) echo "run.sh: unknown option $a (accepted: --quick --strict --yade --scaling)" >&2; exit 2 ;;
+    --quick) QUICK=1 ;; --strict) STRICT=1 ;; --yade) YADE=1 ;; --scaling) SCALING=1 ;; --ranks) RANKS=1 ;;
+    *) echo "run.sh: unknown option $a (accepted: --quick --strict --yade --scaling --ranks)" >&2; exit 2 ;;
   esac
 done
 if [ $YADE = 1 ] && ! command -v yade > /dev/null; then
@@ -45,18 +49,29 @@ cd "$WORK"
   echo "commit: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown) (+ $(git -C "$ROOT" status --porcelain liggghts-plugins 2>/dev/null | wc -l) uncommitted files under liggghts-plugins/)"
   echo "machine: $(uname -a)"
   echo "nproc: $(nproc); cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-  echo "mode: $([ $QUICK = 1 ] && echo quick || echo full)$([ $SCALING = 1 ] && echo ", scaling NX=${SCALING_NX:-7 10 20 50}"); NX=$NX NZ=$NZ NSETTLE=$NSETTLE NSTEP=$NSTEP"
+  echo "mode: $([ $QUICK = 1 ] && echo quick || echo full)$([ $SCALING = 1 ] && echo ", scaling NX=${SCALING_NX:-7 10 20 50}")$([ $RANKS = 1 ] && echo ", ranks 1 and 2 at NX=${RANKS_NX:-14}"); NX=$NX NZ=$NZ NSETTLE=$NSETTLE NSTEP=$NSTEP"
   if [ $YADE = 1 ]; then echo "yade: $(dpkg-query -W -f '${Version}' yade 2>/dev/null || echo unknown)"; fi
-} > "$RES/$([ $SCALING = 1 ] && echo scaling_)stamp.txt"
+} > "$RES/$([ $SCALING = 1 ] && echo scaling_)$([ $RANKS = 1 ] && echo ranks_)stamp.txt"
+LAUNCH=()   # run() under mpirun -np NPR when NPR is set (--ranks)
 run() {  # NAME KIND AR NX [SECOND]
   echo "run $1 (load $(cut -d' ' -f1 /proc/loadavg))" >&2
   echo "$1 $(cut -d' ' -f1 /proc/loadavg)" >> loads.txt
-  /usr/bin/time -v ./liggghts-idem -in "$HERE/in.bench" -var KIND "$2" -var AR "$3" -var NX "$4" \
+  /usr/bin/time -v "${LAUNCH[@]}" ./liggghts-idem -in "$HERE/in.bench" -var KIND "$2" -var AR "$3" -var NX "$4" \
       -var NZ "$NZ" -var NSETTLE "$NSETTLE" -var NSTEP "$NSTEP" -var OUT "$1" -var EXPORT $YADE \
       -var SECOND "${5:-$2.second}" -log none \
       > "$1.screen" 2> "$1.time" || { tail "$1.screen"; echo "run $1 failed"; exit 1; }
 }
 : > loads.txt
+if [ $RANKS = 1 ]; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  for np in 1 2; do
+    LAUNCH=(mpirun --allow-run-as-root -np $np)
+    run sphere_np$np sphere 1.0 "${RANKS_NX:-14}"
+    run ar1_np$np polyhedron 1.0 "${RANKS_NX:-14}" sphere.second
+  done
+  /usr/bin/python3 "$HERE/summarise.py" "$WORK" "$RES" --ranks
+  exit 0
+fi
 if [ $SCALING = 1 ]; then
   for nx in ${SCALING_NX:-7 10 20 50}; do
     run sphere_$nx sphere 1.0 $nx

@@ -123,8 +123,34 @@ def scaling():
     sys.exit(0)
 
 
+def ranks():
+    """run.sh --ranks: the same bed on 1 and 2 MPI ranks: speed-up and parallel efficiency."""
+    rows = [r for n in ("sphere_np1", "sphere_np2", "ar1_np1", "ar1_np2") for r in runs(n)]
+    for r in rows:
+        r["kind"], r["ranks"] = r["run"].split("_")[0], int(r["run"].split("_np")[1])
+        one = next(o for o in rows if o["kind"] == r["kind"] and o["ranks"] == 1)
+        r["speedup"] = one["loop"] / r["loop"]
+        r["efficiency"] = r["speedup"] / r["ranks"]
+        r["core_us_per_ps"] = r["ranks"] * r["us_per_ps"]
+    keys = ["run", "kind", "ranks", "n", "steps", "loop", "us_per_ps", "core_us_per_ps", "speedup", "efficiency",
+            "rss_mb", "load"]
+    stamp, md = write_table(rows, keys, "ranks.csv", "ranks_stamp.txt",
+                            "# perf-polyhedra: 1 against 2 MPI ranks (run.sh --ranks)",
+                            ["scene", "ranks", "grains", "loop s", "us per particle-step (wall)",
+                             "core-us per particle-step", "speed-up", "parallel efficiency", "load"])
+    for r in rows:
+        md.append(f"| {'spheres hertz/mindlin' if r['kind'] == 'sphere' else 'AR 1.0 fast'} | {r['ranks']} | {r['n']} | "
+                  f"{r['loop']:.2f} | {r['us_per_ps']:.3f} | {r['core_us_per_ps']:.3f} | {r['speedup']:.2f} | "
+                  f"{r['efficiency']:.2f} | {r['load']} |")
+    open(os.path.join(res, "ranks.md"), "w").write("\n".join(md) + "\n")
+    print("\n".join(md))
+    sys.exit(0)
+
+
 if "--scaling" in sys.argv:
     scaling()
+if "--ranks" in sys.argv:
+    ranks()
 rows = []
 for name in ("sphere", "ar1", "ar2", "ar1half"):
     if os.path.exists(os.path.join(work, name + ".screen")):
