@@ -10,7 +10,7 @@
 # Environment: SHAPES ("sphere polyhedron"; tokens sphere, polyhedron (aspect ratio AR, folder
 # polyhedron) and polyhedron:X (aspect ratio X, folder poly_arX), e.g. "sphere polyhedron:0.5
 # polyhedron:2.0": several aspect ratios in one run), SCALE (mini | medium | paper; mini is
-# tested, medium ran once with spheres, paper never), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
+# tested, medium ran to the end for spheres (README "Medium"), paper stages 1-2 for spheres), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
 # cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
@@ -37,7 +37,7 @@ case "$SCALE" in
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1
                 FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
                 TSEAL 0.2 TIN 2.0 TEND 4.0 INLETGAP 0.036 INLETH 0.008); zhi=0.144; samples=64 ;;
-  paper)  # untested: the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s); the
+  paper)  # the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s; stages 1-2 run); the
           # stages 1-2 of medium (the same grains, regions and servo times; 25x the steps)
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1 DT 4.0e-7
                 FREEZE 0 DT3 4.0e-7 CFDEVERY 500 EFINE 1.0e8 FINEFRAC 0.05
