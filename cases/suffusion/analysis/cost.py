@@ -22,7 +22,7 @@ fines present, fitted over this run (cfd_fit). A run without fines (e.g. SCALE=p
 0.02, which ends in the sealed phase) takes the fines' rates and count from --fines-from. It
 assumes costs linear in the particles (linear-cost neighbour search); the bias of each term is
 in cost.md. Writes OUTDIR/analysis/cost.csv and cost.md."""
-import argparse, csv, glob, math, os, re, sys
+import argparse, bisect, csv, glob, math, os, re, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "../../.."))
@@ -123,14 +123,22 @@ def shape_cost(d):
                 cfd_series=cfd_series, series=ts, frozen=frozen, tseal=tseal, finefrac=finefrac)
 
 
+def run_costs(blocks):
+    """(waited, CPU time) summed over run blocks from fix couple/foam's run-cost lines, or None
+    if a block has none (older logs) or there are no blocks."""
+    if not blocks or not all(b[2] for b in blocks):
+        return None
+    return sum(b[2][0] for b in blocks), sum(b[2][1] for b in blocks)
+
+
 # Costs in core-seconds. The DEM side waits while the fluid side computes (they alternate), so
 # its own work is the loop time less about one CFD rank's CPU time, on each of its ranks.
 def dem3_rate(c):
     """Stage 3's DEM work per particle-step: fix couple/foam's CPU time where the log has it,
     else the loop time less the fluid's CPU time (wall clock: inflated on a shared machine)."""
-    blocks = c["s3"]["blocks"]
-    if blocks and all(b[2] for b in blocks):
-        return sum(b[2][1] for b in blocks) / c["ps3"]
+    costs = run_costs(c["s3"]["blocks"])
+    if costs:
+        return costs[1] / c["ps3"]
     return c["s3"]["procs"] * (c["s3"]["loop"] - c["cfd_cpu"]) / c["ps3"]
 
 
@@ -149,18 +157,18 @@ def cfd_fit(c):
     scales with the particles (void fraction, drag) more than with the cells (the PISO solve of
     168 cells is ~1 ms a step), so a per-cell-step rate misjudges a scene with other counts.
     Returns (alpha, beta) in core-s per step and per fine-step, or None if the run is too short."""
-    steps = c["cfd_series"]       # (t, cumulative CPU) per CFD step
+    times = [t for t, _ in c["cfd_series"]]   # per CFD step: its time and the cumulative CPU
+    cpu = [e for _, e in c["cfd_series"]]
     ts = c["series"]
     pts = []
-    j = 0
     for a, b in zip(ts, ts[1:]):
-        t0, t1 = float(a["t"]), float(b["t"])
-        inside = [e for t, e in steps if t0 < t <= t1 + 1e-12]
-        before = [e for t, e in steps if t <= t0 + 1e-12]
-        if len(inside) < 5 or not before:
+        # the steps of (t0, t1]: indices i0 .. i1 - 1; step i0 - 1 is the last one up to t0
+        i0 = bisect.bisect_right(times, float(a["t"]) + 1e-12)
+        i1 = bisect.bisect_right(times, float(b["t"]) + 1e-12)
+        n = i1 - i0
+        if n < 5 or i0 == 0:
             continue
-        cpu = inside[-1] - before[-1]
-        pts.append((0.5 * (int(a["present"]) + int(b["present"])), cpu / len(inside), len(inside)))
+        pts.append((0.5 * (int(a["present"]) + int(b["present"])), (cpu[i1 - 1] - cpu[i0 - 1]) / n, n))
     if len(pts) < 3:
         return None
     w = sum(p[2] for p in pts)
@@ -175,8 +183,8 @@ def cfd_fit(c):
 
 def cfd_cpu_until(c, t):
     """idemFoam's CPU time up to simulated time t (its last ExecutionTime at or before t)."""
-    before = [e for tt, e in c["cfd_series"] if tt <= t + 1e-12]
-    return before[-1] if before else 0.0
+    i = bisect.bisect_right([tt for tt, _ in c["cfd_series"]], t + 1e-12)
+    return c["cfd_series"][i - 1][1] if i else 0.0
 
 
 def dem3_skeleton_rate(c):
@@ -198,8 +206,9 @@ def dem3_fine_rate(c):
     its own pairs are skipped), over the fines' particle-steps; nan in a run without fines."""
     blocks = c["s3"]["blocks"]
     loop, steps = sum(b[0] for b in blocks[1:]), sum(b[1] for b in blocks[1:])
-    if blocks[1:] and all(b[2] for b in blocks[1:]):
-        work = sum(b[2][1] for b in blocks[1:])
+    costs = run_costs(blocks[1:])
+    if costs:
+        work = costs[1]
     else:
         work = c["s3"]["procs"] * (loop - (c["cfd_cpu"] - cfd_cpu_until(c, c["tseal"])))
     if not c["frozen"]:
@@ -215,6 +224,12 @@ PAPER = dict(ncoarse=1500, dt=4e-7, t_end=12.0, cfd_dt=2e-4, t_stage12=4 * 0.32 
 
 
 FINES_FROM = {}   # shape -> shape_cost of the --fines-from run
+
+
+def paper_fines(c):
+    """The paper's fines count from a run: its fines per coarse grain, scaled from its FINEFRAC
+    to the paper's 5 % of the coarse mass."""
+    return c["nfines"] * PAPER["ncoarse"] / c["ncoarse"] * 0.05 / c["finefrac"]
 
 
 def main():
@@ -263,17 +278,14 @@ def main():
     line("fluid solve: idemFoam CPU (ExecutionTime) [s]", lambda c: "%.1f" % c["cfd_cpu"])
     line("exchange: CFD steps x one measured exchange [s]", lambda c: "%.3f" % c["exchange_s"])
     line("stage 3 DEM: CPU time / waited for the fluid [s] (fix couple/foam, sums over the ranks)",
-         lambda c: "%.1f / %.1f" % (sum(b[2][1] for b in c["s3"]["blocks"]), sum(b[2][0] for b in c["s3"]["blocks"]))
-         if c["s3"]["blocks"] and all(b[2] for b in c["s3"]["blocks"]) else "not in this log")
+         lambda c: "%.1f / %.1f" % run_costs(c["s3"]["blocks"])[::-1] if run_costs(c["s3"]["blocks"]) else "not in this log")
     line("DEM cost stage 3 [core-s per particle-step] (CPU time, else ranks x (loop time less the fluid's CPU))",
          lambda c: "%.3g" % dem3_rate(c))
     line("DEM cost stages 1-2 [core-s per particle-step]", lambda c: "%.3g" % dem12_rate(c))
     line("CFD cost [core-s per cell-step]", lambda c: "%.3g" % cfd_rate(c))
     # paper scale: fines in proportion to the coarse mass, as many per coarse grain as here x
     # (paper fines fraction 0.05 / this run's)
-    ff = None
-    for s in shapes:
-        ff = C[s]["finefrac"]
+    ff = C[shapes[-1]]["finefrac"]   # for the text (each shape's count uses its own run's)
     md += ["", "## Estimate for the `paper` scale", "",
            "From the measured costs per particle-step and per cell-step above, scaled to the paper's",
            "%d coarse grains, fines at 5 %% of their mass (here %.3g %%: fines per coarse grain x %.3g), DEM step %g s,"
@@ -296,10 +308,7 @@ def main():
     est = {}
     for s in shapes:
         c = C[s]
-        nf = c["nfines"] * PAPER["ncoarse"] / c["ncoarse"] * 0.05 / ff
-        if s in FINES_FROM:   # the other run's fines per coarse grain at its FINEFRAC
-            o = FINES_FROM[s]
-            nf = o["nfines"] * PAPER["ncoarse"] / o["ncoarse"] * 0.05 / o["finefrac"]
+        nf = paper_fines(FINES_FROM.get(s, c))   # --fines-from: the other run's fines
         # mean fines present: 0 until 1 s, growing to nf at 7 s, nf to 12 s
         t0, t1 = PAPER["t_in"]
         mean_f = nf * (0.5 * (t1 - t0) + (PAPER["t_end"] - t1)) / PAPER["t_end"]
@@ -313,8 +322,9 @@ def main():
         cfd_steps = PAPER["t_end"] / PAPER["cfd_dt"]
         if fit:
             alpha, beta = fit
-            if s in FINES_FROM and cfd_fit(FINES_FROM[s]):
-                beta = cfd_fit(FINES_FROM[s])[1]
+            other = cfd_fit(FINES_FROM[s]) if s in FINES_FROM else None
+            if other:
+                beta = other[1]
             cfd = (alpha * PAPER["ncoarse"] / c["ncoarse"] + beta * mean_f) * cfd_steps
         else:   # too short a run to fit: per cell-step
             alpha = beta = math.nan

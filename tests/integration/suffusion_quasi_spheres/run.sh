@@ -38,14 +38,14 @@ import csv, os, sys
 out = sys.argv[1]
 ZONES = ["above top filter", "primary clogging zone", "weak clogging and loss zone", "out of bottom"]
 
-def read(name, shape):
+def read(name):
     rows = {r[0]: r[1] for r in csv.reader(open(os.path.join(out, name, "analysis", "shapes.csv"))) if len(r) > 1}
     return dict(porosity=float(rows["porosity after consolidation"]),
                 zones=[float(rows["%s [%% of inserted]" % z]) for z in ZONES],
                 permeable=float(rows["permeable fines at the end [% of inserted] (Fig. 12)"]),
                 inserted=int(rows["fines inserted"]))
 
-s, p25, p100 = read("sphere", "sphere"), read("corners25", "polyhedron"), read("corners100", "polyhedron")
+s, p25, p100 = read("sphere"), read("corners25"), read("corners100")
 fail = []
 print("%-12s %9s %s %10s" % ("", "porosity", " ".join("%8s" % z.split()[0] for z in ZONES), "permeable"))
 for name, r in (("sphere", s), ("25 corners", p25), ("100 corners", p100)):
