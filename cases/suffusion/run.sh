@@ -31,12 +31,16 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # mini: the defaults of in.suffusion (a 30 mm skeleton, fines 0.3 % of the coarse mass, 0.6 s).
 case "$SCALE" in
   mini)   vars=(); zhi=0.060; samples=16 ;;
-  medium) # the paper's 80 mm skeleton and 40 mm inlet gap, shortened times. TLAYER 0.32: mini's
-          # 0.24 for its 40 mm regions scaled to 54 mm (with 0.15 the sphere plate of layer 4 went
-          # to the slow gain on a collision spike 12 mm above the packing and ended at 17 of 39 N)
+  medium) # the paper's 80 mm skeleton, shortened times. TLAYER 0.32: mini's 0.24 for its 40 mm
+          # regions scaled to 54 mm (with 0.15 the sphere plate of layer 4 went to the slow gain on
+          # a collision spike 12 mm above the packing and ended at 17 of 39 N). The grain inlet sits
+          # 6 mm above the top filter, not 36 mm as the paper's 40 mm above the skeleton: without
+          # gravity the fines ride the seepage at its velocity, so the gap only delays them, and
+          # the whole skeleton was integrated for nothing meanwhile. 30 mm less = 1.5 s sooner
+          # at 0.02 m/s, hence TEND 2.5 for the 4.0 of the 36 mm gap (README "Medium")
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1
                 FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
-                TSEAL 0.2 TIN 2.0 TEND 4.0 INLETGAP 0.036 INLETH 0.008); zhi=0.144; samples=64 ;;
+                TSEAL 0.2 TIN 2.0 TEND 2.5 INLETGAP 0.006 INLETH 0.008); zhi=0.144; samples=64 ;;
   paper)  # the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s; stages 1-2 run); the
           # stages 1-2 of medium (the same grains, regions and servo times; 25x the steps)
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1 DT 4.0e-7
@@ -111,6 +115,7 @@ EOF
      foamDictionary -entry writeInterval -set "$(awk -v t="$TEND" 'BEGIN {print t / 4}')" system/controlDict > /dev/null &&
      foamDictionary -entry iDEMCoeffs/voidFractionModel/dividedCoeffs/samples -set "$samples" constant/couplingProperties > /dev/null &&
      foamDictionary -entry iDEMCoeffs/implicit -set "$IMPLICIT" constant/couplingProperties > /dev/null &&
+     foamDictionary -entry coeffs/n -set "(${NP_CFD:-1} 1 1)" system/decomposeParDict > /dev/null &&
      sed -i "s/(0 0 -0.02)/(0 0 -$USEEP)/g" 0/U)
   if [[ "$shape" == polyhedron ]]; then
     (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
