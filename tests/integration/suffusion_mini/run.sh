@@ -45,10 +45,13 @@ if ! SHAPES="$shapes" SCALE=mini NP=1 IDEM_RUN="$IDEM_RUN" bash "$SRC/cases/suff
 fi
 cat "$SCRATCH/run.txt"
 echo "mini suffusion scene took $(( $(date +%s) - start )) s"
-"$PY" - "$out" "$SRC/cases/suffusion/dem/in.suffusion" $shapes <<'PYEOF'
+# scene_checks OUTDIR REFERENCE SHAPE...: checks 1-6 on each shape's run in OUTDIR, and check 7
+# when REFERENCE is yes (the 1+1 run; the 2+2 run is another packing, compared in 8)
+scene_checks() {
+"$PY" - "$1" "$SRC/cases/suffusion/dem/in.suffusion" "$2" "${@:3}" <<'PYEOF'
 import sys, os, csv, math
 import numpy as np
-out, script, shapes = sys.argv[1], sys.argv[2], sys.argv[3:]
+out, script, reference, shapes = sys.argv[1], sys.argv[2], sys.argv[3] == "yes", sys.argv[4:]
 sys.path.insert(0, os.path.join(os.path.dirname(script), "../analysis"))
 from suffusion_io import read_dump, stage3_snapshots
 default = {}
@@ -171,7 +174,7 @@ for s in shapes:
 #    bound of the load), inserted fines within 1 %, the share of the inserted fines per zone within
 #    3 %-points (the 1+1 vs 2+2 ranks tolerance below); a changed contact law, servo, drag or filter
 #    moves at least one of them further
-if "sphere" in shapes:
+if reference and "sphere" in shapes:
     ref = {r["quantity"]: (float(r["value"]), float(r["tolerance"]))
            for r in csv.DictReader(l for l in open(os.path.join(os.path.dirname(script), "../reference/mini_sphere.csv")) if not l.startswith("#"))}
     res = os.path.join(out, "sphere", "results")
@@ -186,12 +189,20 @@ if "sphere" in shapes:
         check(abs(got[q] - want) <= tol, "sphere reference: %s %.6g vs stored %.6g (tol %g)" % (q, got[q], want, tol))
 sys.exit(0 if ok else 1)
 PYEOF
-# 8. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it). The DEM
-#    stages do the same operations in the same order per pair (canonical pair order), so the
-#    skeleton must match to 1e-9; idemFoam's parallel solvers round differently, so the fines
-#    may differ by a few: each zone count within 3 % of the inserted fines (measured: 1 fine).
-#    The skeleton's force network (end of stage 2) lists the same contacts, each once, with the
-#    same normal forces (relative 1e-6 of the mean).
+}
+scene_checks "$out" yes $shapes
+# 8. ranks: the spheres again on 2 DEM + 2 CFD ranks (SUFFUSION_TEST_RANKS=0 skips it), the column
+#    split across x on both sides (dem/in.suffusion's processors * * 1, decomposeParDict (2 1 1)),
+#    so contacts, wall contacts and fines cross the rank boundary. Checks 1-6 again on that run
+#    (conservation, the servo load, each contact once and the force balance of the grains away
+#    from the walls: a contact lost or doubled at the boundary breaks them). Against the 1+1 run:
+#    each rank inserts its part of a layer with its own random stream, so 2 ranks build another
+#    packing of the same grading, not a rounded copy; the yardstick is the spread over insertion
+#    seeds, measured with seed_spread.sh here (8 seeds, 1 rank, 2026-12-13: porosity sd 0.0019,
+#    height sd 0.097 mm, contacts per grain sd 0.073), and the difference of two packings must
+#    stay within 4 sd x sqrt(2): porosity 0.011, height 0.55 mm, contacts per grain 0.41. Each
+#    zone count within 3 % of the inserted fines (13 of ~440; the mini's zones hold ~0, ~435, ~3
+#    fines, so a Poisson spread of a few fines).
 if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   start=$(date +%s)
   if ! SHAPES=sphere SCALE=mini NP=2 NP_CFD=2 IDEM_RUN="$IDEM_RUN" bash "$SRC/cases/suffusion/run.sh" "$out.np2" > "$SCRATCH/run2.txt" 2>&1; then
@@ -199,35 +210,28 @@ if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   fi
   grep SUMMARY "$SCRATCH/run2.txt"
   echo "2 + 2 ranks took $(( $(date +%s) - start )) s"
+  scene_checks "$out.np2" no sphere | sed 's/^\(ok  \|FAIL\) /&2+2 ranks: /'
   "$PY" - "$out/sphere/results" "$out.np2/sphere/results" "$SRC/cases/suffusion/analysis" <<'PYEOF'
-import sys, csv
-def last(res):
-    rows = [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
-    return rows
-def porosity(res):
-    return float(next(l.split()[3] for l in open(res + "/stage2.vars") if l.split()[1:2] == ["POROSITY"]))
-a, b = last(sys.argv[1]), last(sys.argv[2])
+import sys, csv, math
+sys.path.insert(0, sys.argv[3])
+from suffusion_io import read_dump
+def rows(res):
+    return [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
+def skeleton(res):
+    v = {w[1]: float(w[3]) for w in (l.split() for l in open(res + "/stage2.vars")) if len(w) >= 4 and w[0] == "variable"}
+    grains = len(read_dump(res + "/skeleton.dump")["id"])
+    contacts = len(read_dump(res + "/contacts_stage2.txt")["c_contacts[10]"])
+    return {"porosity": v["POROSITY"], "height_m": v["zPlate"], "contacts_per_grain": 2.0 * contacts / grains}
 ok = True
 def check(good, text):
     global ok
     ok &= bool(good)
     print("%-4s %s" % ("ok" if good else "FAIL", text))
-bad = [r for r in b if int(r["inserted"]) != int(r["present"]) or int(r["lost"]) != 0]
-check(not bad, "2+2 ranks: %d time-series lines, inserted = present, nothing lost" % len(b))
-na, nb = porosity(sys.argv[1]), porosity(sys.argv[2])
-check(abs(na - nb) <= 1e-9, "2+2 ranks: skeleton porosity %.12f vs 1+1 ranks %.12f (tol 1e-9)" % (nb, na))
-sys.path.insert(0, sys.argv[3])
-from suffusion_io import read_dump
-def contacts(res):
-    c = read_dump(res + "/contacts_stage2.txt")
-    key = list(zip(c["c_contacts[10]"].astype(int).tolist(), c["c_contacts[11]"].astype(int).tolist()))
-    fn = (c["c_contacts[4]"] ** 2 + c["c_contacts[5]"] ** 2 + c["c_contacts[6]"] ** 2) ** 0.5
-    return dict(zip(key, fn.tolist())), len(key)
-(ca, na_), (cb, nb_) = contacts(sys.argv[1]), contacts(sys.argv[2])
-mean = sum(ca.values()) / max(len(ca), 1)
-worst = max((abs(ca[k] - cb[k]) for k in ca if k in cb), default=float("inf")) / mean
-check(set(ca) == set(cb) and na_ == len(ca) and nb_ == len(cb) and worst < 1e-6,
-      "2+2 ranks: end of stage 2, %d contacts (1+1: %d), each once, same pairs, normal forces within %.1e of the mean (tol 1e-6)" % (nb_, na_, worst))
+sa, sb = skeleton(sys.argv[1]), skeleton(sys.argv[2])
+for q, sd in (("porosity", 0.0019), ("height_m", 9.7e-5), ("contacts_per_grain", 0.073)):
+    tol = 4 * math.sqrt(2) * sd
+    check(abs(sa[q] - sb[q]) <= tol, "2+2 ranks: skeleton %s %.6g vs %.6g on 1+1 (tol %.2g = 4 sd x sqrt 2 of the seed spread)" % (q, sb[q], sa[q], tol))
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
 ins = int(a[-1]["inserted"])
 for zone in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
     za, zb = int(a[-1][zone]), int(b[-1][zone])
