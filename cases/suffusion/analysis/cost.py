@@ -298,8 +298,9 @@ def main():
            "fine-step (its DEM work less the skeleton's, over the fines' steps). That rate mixes fines in",
            "flight (cheap) and fines in contact in the proportion of this run: the paper's fines spend most",
            "of their 12 s in the skeleton or on the filter, so a run whose fines are mostly in flight",
-           "(`medium`: 4 s, 36 mm of clear fluid to cross) gives a lower bound, one whose fines settle at",
-           "once (`mini`: the inlet 1-9 mm above the filter) a closer one. The fluid: idemFoam's CPU per",
+           "(`medium` until 2026-12-13: 4 s, 36 mm of clear fluid to cross) gives a lower bound, one whose",
+           "fines settle at once (`mini`, `medium`: the inlet 1-9 or 6-14 mm above the filter) a closer one.",
+           "The fluid: idemFoam's CPU per",
            "CFD step fitted as alpha + beta x fines present over this run (its cost follows the particles,",
            "not the cells); alpha scaled by the paper's coarse grains / this run's (the skeleton's and the",
            "cells' share; a frozen skeleton's void-fraction shares are reused, so a `mini` alpha is low).",
@@ -342,6 +343,12 @@ def main():
         rows.append(["paper estimate: " + name] + [f(est[s]) for s in shapes])
     md += ["", "Wall time on P DEM ranks: total / (P x parallel efficiency); the efficiency on 2 ranks",
            "is measured by running this scene with NP=2 (tests/integration/suffusion_mini does for spheres)."]
+    parallel = [s for s in shapes if C[s]["s3"]["procs"] > 1 or C[s]["cfd_procs"] > 1]
+    if parallel:
+        md += ["", "**%s ran on several ranks** (%s): their core-seconds include the ranks' communication and"
+               % (", ".join(parallel), ", ".join("%s %d DEM + %d CFD" % (s, C[s]["s3"]["procs"], C[s]["cfd_procs"]) for s in parallel)),
+               "MPI's busy waiting, so the one-core estimate above overstates; a 1 + 1 run (NP=1 NP_CFD=1,",
+               "possibly short: TEND) gives the one-core rates."]
     with open(os.path.join(out, "analysis", "cost.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["quantity"] + shapes)
