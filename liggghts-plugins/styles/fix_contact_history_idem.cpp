@@ -297,10 +297,16 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
 // Restart record of one atom: [count, historySize, npartner, (partner, values...) x npartner].
 int FixContactHistoryIdem::size_restart(int i) { return 3 + npartner_[i] * (1 + historySize_); }
 
+// Over all ranks: LAMMPS's Modify::write_restart stores rank 0's value, and read_restart sizes
+// every atom's extra-data row from it (LAMMPS's own fix neigh/history reduces the same way). A
+// rank-local maximum let a rank whose atoms had more partners than rank 0's overrun the rows
+// on reading (found: medium polyhedra, stage 2 written on 2 ranks).
 int FixContactHistoryIdem::maxsize_restart() {
   int most = 0;
   for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, npartner_[i]);
-  return 3 + most * (1 + historySize_);
+  int mostEverywhere = 0;
+  MPI_Allreduce(&most, &mostEverywhere, 1, MPI_INT, MPI_MAX, world);
+  return 3 + mostEverywhere * (1 + historySize_);
 }
 
 int FixContactHistoryIdem::pack_restart(int i, double* buf) {

@@ -17,7 +17,7 @@ run() {  # run NP INPUT OUT SHAPE [FROM]
   local launch=()
   [[ "$1" != 1 ]] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$1")
   "${launch[@]}" "$exe" -in "$here/$2" -var dir "$here" -var SHAPE "$4" -var out "$3" \
-      -var FROM "${5:-1}" -log none > "$3.$2.${5:-x}.out" 2>&1
+      -var FROM "${5:-1}" -var HALF "${HALF:-0}" -log none > "$3.$2.${5:-x}.out" 2>&1
 }
 differ() { /usr/bin/python3 "$here/compare.py" "$1" "$2"; }  # prints dx dv domega, or "atoms differ"
 for shape in sphere polyhedron; do
@@ -38,6 +38,23 @@ for shape in sphere polyhedron; do
         "$out control: continuing from write_data ends elsewhere ($result)"
     fi
   done
+done
+# HALF: on 2 ranks split across x, every grain right of a wall at x = 0, so rank 0 holds none and
+# rank 1 every contact. LAMMPS sizes each atom's row of restart data from rank 0's
+# maxsize_restart(): before 2026-12-13 contacthistory/idem returned its rank-local maximum, and
+# reading such a file overran the rows (stopped with "holds 10 history values per contact",
+# or worse). The restarted run must again end where the uninterrupted one does.
+for shape in sphere polyhedron; do
+  out="${shape}_half_np2"
+  HALF=1 run 2 in.first "$out" "$shape" || { tail "$out".in.first.x.out; echo "FAIL $out: first part did not run"; exit 1; }
+  grep -q "2 by 1 by 1 MPI processor grid" "$out.in.first.x.out"
+  check $(( $? == 0 )) "$out: the ranks split across x (2 by 1 by 1)"
+  HALF=1 run 2 in.second "$out" "$shape" 1; rc=$?
+  err="$(grep -a -m1 -E "ERROR|Aborted|Segmentation" "$out.in.second.1.out" | cut -c1-120)"
+  check $(( rc == 0 )) "$out: the restart file written on 2 ranks, one of them empty, is read back${err:+ (exit $rc: $err)}"
+  read -r dx dv dw <<< "$(differ "$out.final" "$out.from1.final" 2>/dev/null)"
+  check "$(/usr/bin/python3 -c "print(int($dx <= 1e-12 and $dv <= 1e-12 and $dw <= 1e-9))" 2>/dev/null || echo 0)" \
+    "$out: restarted run ends where the uninterrupted one does (max |dx| ${dx:-?} m, |dv| ${dv:-?} m/s, |domega| ${dw:-?} 1/s)"
 done
 # the shape list of the continuing run differs from the restart file's
 sed 's/aspectratio 1.5/aspectratio 1.2/' "$here/polyhedron.styles" > other.styles
