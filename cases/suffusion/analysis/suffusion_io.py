@@ -26,6 +26,15 @@ def read_vars(path):
     return out
 
 
+def skeleton_summary(results):
+    """The consolidated skeleton of a run's results/ (end of stage 2): porosity, height [m] and
+    contacts per grain (each contact of contacts_stage2.txt counted for both grains)."""
+    v = read_vars(os.path.join(results, "stage2.vars"))
+    grains = len(read_dump(os.path.join(results, "skeleton.dump"))["id"])
+    contacts = len(read_dump(os.path.join(results, "contacts_stage2.txt"))["c_contacts[10]"])
+    return {"porosity": v["POROSITY"], "height_m": v["zPlate"], "contacts_per_grain": 2.0 * contacts / grains}
+
+
 def read_timeseries(path):
     rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
     head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)

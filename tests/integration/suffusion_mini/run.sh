@@ -214,20 +214,15 @@ if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   "$PY" - "$out/sphere/results" "$out.np2/sphere/results" "$SRC/cases/suffusion/analysis" <<'PYEOF'
 import sys, csv, math
 sys.path.insert(0, sys.argv[3])
-from suffusion_io import read_dump
+from suffusion_io import skeleton_summary
 def rows(res):
     return [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
-def skeleton(res):
-    v = {w[1]: float(w[3]) for w in (l.split() for l in open(res + "/stage2.vars")) if len(w) >= 4 and w[0] == "variable"}
-    grains = len(read_dump(res + "/skeleton.dump")["id"])
-    contacts = len(read_dump(res + "/contacts_stage2.txt")["c_contacts[10]"])
-    return {"porosity": v["POROSITY"], "height_m": v["zPlate"], "contacts_per_grain": 2.0 * contacts / grains}
 ok = True
 def check(good, text):
     global ok
     ok &= bool(good)
     print("%-4s %s" % ("ok" if good else "FAIL", text))
-sa, sb = skeleton(sys.argv[1]), skeleton(sys.argv[2])
+sa, sb = skeleton_summary(sys.argv[1]), skeleton_summary(sys.argv[2])
 for q, sd in (("porosity", 0.0019), ("height_m", 9.7e-5), ("contacts_per_grain", 0.073)):
     tol = 4 * math.sqrt(2) * sd
     check(abs(sa[q] - sb[q]) <= tol, "2+2 ranks: skeleton %s %.6g vs %.6g on 1+1 (tol %.2g = 4 sd x sqrt 2 of the seed spread)" % (q, sb[q], sa[q], tol))

@@ -29,13 +29,11 @@ done
 /usr/bin/python3 - "$work" "$case_dir/analysis" <<'EOF'
 import sys, glob, os, statistics as st
 sys.path.insert(0, sys.argv[2])
-from suffusion_io import read_dump
+from suffusion_io import skeleton_summary
 rows = []
 for d in sorted(glob.glob(os.path.join(sys.argv[1], "seed*"))):
-    v = {w[1]: float(w[3]) for w in (l.split() for l in open(os.path.join(d, "stage2.vars"))) if len(w) >= 4}
-    c = read_dump(os.path.join(d, "contacts_stage2.txt"))
-    grains = len(read_dump(os.path.join(d, "skeleton.dump"))["id"])
-    rows.append((os.path.basename(d)[4:], v["POROSITY"], v["zPlate"], 2.0 * len(c["c_contacts[10]"]) / grains))
+    k = skeleton_summary(d)
+    rows.append((os.path.basename(d)[4:], k["porosity"], k["height_m"], k["contacts_per_grain"]))
 print("%-10s %10s %12s %18s" % ("seed", "porosity", "height_m", "contacts_per_grain"))
 for r in rows:
     print("%-10s %10.5f %12.6f %18.4f" % r)
