@@ -139,26 +139,46 @@ double pseudoAngle(double y, double x) {
 }
 
 /// crossSection into `loop` (see the header), with scratch storage kept between calls.
+/// The section crosses the edges from the vertices below the plane (h < 0) to those above.
+/// The vertices below induce a connected subgraph of the edge graph (a linear function on a
+/// convex polytope decreases along some edge from every vertex but its minimum), so a flood
+/// fill from the lowest vertex visits only them and their neighbours: a few vertices for a
+/// shallow contact, instead of every vertex and edge. `hint`: a vertex near the lowest.
 void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
-                      std::vector<Vec3>& loop) {
+                      std::vector<Vec3>& loop, int hint = 0) {
   const shape::ConvexPolyhedron& s = *b.shape;
   const int nv = static_cast<int>(s.vertices().size());
+  enum : char { kUnseen, kBelow, kAbove };
   thread_local std::vector<Vec3> x, pts;
   thread_local std::vector<double> h;
+  thread_local std::vector<char> side;
+  thread_local std::vector<int> stack;
   thread_local std::vector<std::pair<double, int>> order;
   x.resize(nv);
   h.resize(nv);
-  for (int k = 0; k < nv; ++k) {
-    x[k] = vertexWorld(b, R, k);
-    h[k] = n.dot(x[k] - p);
-  }
+  side.assign(nv, kUnseen);
   pts.clear();
   loop.clear();
-  for (const shape::Edge& e : s.edges()) {
-    const double ha = h[e[0]], hb = h[e[1]];
-    if ((ha < 0.0) == (hb < 0.0)) continue;
-    const int in = ha < 0.0 ? e[0] : e[1], out = ha < 0.0 ? e[1] : e[0];
-    pts.push_back(x[in] + (h[in] / (h[in] - h[out])) * (x[out] - x[in]));
+  auto classify = [&](int k) {
+    x[k] = vertexWorld(b, R, k);
+    h[k] = n.dot(x[k] - p);
+    side[k] = h[k] < 0.0 ? kBelow : kAbove;
+  };
+  const int lowest = supportIndexWorld(b, R, -n, hint);
+  classify(lowest);
+  if (side[lowest] != kBelow) return;
+  stack.assign(1, lowest);
+  while (!stack.empty()) {
+    const int in = stack.back();
+    stack.pop_back();
+    for (int out : s.neighbours(in)) {
+      if (side[out] == kUnseen) {
+        classify(out);
+        if (side[out] == kBelow) stack.push_back(out);
+      }
+      if (side[out] == kAbove)  // each cut edge once: from its end below
+        pts.push_back(x[in] + (h[in] / (h[in] - h[out])) * (x[out] - x[in]));
+    }
   }
   if (pts.size() < 3) return;
   // the section of a convex body is convex: order the points by angle about their mean
@@ -175,18 +195,19 @@ void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n
 
 }  // namespace
 
-std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n) {
+std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
+                               int hint) {
   std::vector<Vec3> loop;
-  crossSectionInto(b, R, p, n, loop);
+  crossSectionInto(b, R, p, n, loop, hint);
   return loop;
 }
 
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
-                                  const Tolerances& tolerances) {
+                                  const Tolerances& tolerances, int hintI, int hintJ) {
   ManifoldPoint out;
-  const FeatureInfo fi = supportingFeature(i, Ri, -normal, tolerances.featureAngle);
-  const FeatureInfo fj = supportingFeature(j, Rj, normal, tolerances.featureAngle);
+  const FeatureInfo fi = supportingFeature(i, Ri, -normal, tolerances.featureAngle, hintI);
+  const FeatureInfo fj = supportingFeature(j, Rj, normal, tolerances.featureAngle, hintJ);
   out.featureI = fi.kind;
   out.featureJ = fj.kind;
   const Vec3 middle = 0.5 * (witnessI + witnessJ);
@@ -215,7 +236,7 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   faceWorld(ref, Rref, refFace, reference);
 
   // Phase 2: section of the incident body by the reference plane, clipped to the reference face
-  crossSectionInto(inc, Rinc, reference[0], refNormal, overlap);
+  crossSectionInto(inc, Rinc, reference[0], refNormal, overlap, refIsJ ? fi.vertex : fj.vertex);
   clipToReferencePrism(overlap, reference, normal);
 
   // Phase 3: centroid (sliver or touching: mean of the incident vertices in the prism)

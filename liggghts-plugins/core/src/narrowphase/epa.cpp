@@ -203,6 +203,12 @@ EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
   r.normal = -face.n;  // A - B boundary point p = pointI - pointJ; i leaves along -p
   r.depth = face.dist;
   r.iterations = iterations;
+  // facet tracking (gjk_epa.h): this face and the vertex farthest behind it
+  int back = face.v[0];
+  for (int k = 0; k < static_cast<int>(poly.verts.size()); ++k)
+    if (face.n.dot(poly.verts[k].w) < face.n.dot(poly.verts[back].w)) back = k;
+  const int tetra[4] = {face.v[0], face.v[1], face.v[2], back};
+  for (int k = 0; k < 4; ++k) r.enclosing[k] = {poly.verts[tetra[k]].ia, poly.verts[tetra[k]].ib};
   r.converged = converged;
   return r;
 }

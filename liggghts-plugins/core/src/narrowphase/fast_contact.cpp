@@ -101,14 +101,16 @@ double supportDepth(const PosedPair& pair, const Vec3& n, int& hintI, int& hintJ
 }
 
 /// Last phase: contact point, features and type for touching / colliding pairs.
-void finishContact(const PosedPair& pair, const Tolerances& tol, ContactResult& r) {
+void finishContact(const PosedPair& pair, const Tolerances& tol, int hintI, int hintJ,
+                   ContactResult& r) {
   if (r.status == ContactStatus::Separated) {
     r.contactPoint = 0.5 * (r.witnessI + r.witnessJ);
     r.type = ContactType::None;
     return;
   }
   const ManifoldPoint m =
-      clippedContactPoint(pair.i, pair.Ri, pair.j, pair.Rj, r.normal, r.witnessI, r.witnessJ, tol);
+      clippedContactPoint(pair.i, pair.Ri, pair.j, pair.Rj, r.normal, r.witnessI, r.witnessJ, tol,
+                          hintI, hintJ);
   r.contactPoint = m.point;
   r.contactArea = m.area;
   r.featureI = m.featureI;
@@ -140,6 +142,8 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
   const detail::GjkResult g =
       detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
   r.iterations = g.iterations;
+  bool tracked = false;
+  std::array<std::array<int, 2>, 4> enclosing{};
   if (g.outcome != detail::GjkOutcome::Intersecting) {
     const double dist = g.v.norm();
     r.normal = g.v / dist;
@@ -159,8 +163,9 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       r.witnessI = vertexWorld(i, pair.Ri, hintI), r.witnessJ = vertexWorld(j, pair.Rj, hintJ);
     } else {
       r.normal = e.normal;
-      int si = hintI, sj = hintJ;
-      r.overlap = supportDepth(pair, r.normal, si, sj);
+      // the supports along the normal: the depth's, the contact features' and the next
+      // step's early-out hints
+      r.overlap = supportDepth(pair, r.normal, hintI, hintJ);
       r.witnessI = e.pointI, r.witnessJ = e.pointJ;
       r.status = e.converged ? statusOfOverlap(r.overlap, tolerance) : ContactStatus::Indeterminate;
       // Touching with GJK stopped next to the origin: its closest-point direction is the
@@ -170,15 +175,23 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
         r.normal = g.v / vNorm;
         r.overlap = -vNorm;
         r.witnessI = g.pointI, r.witnessJ = g.pointJ;
+      } else if (e.converged) {
+        tracked = true;
+        enclosing = e.enclosing;
       }
     }
   }
-  finishContact(pair, options.tolerances, r);
+  finishContact(pair, options.tolerances, hintI, hintJ, r);
   cache.direction = r.normal;
   cache.hintI = hintI, cache.hintJ = hintJ;
   cache.valid = std::isfinite(r.normal.squaredNorm());
-  cache.simplexSize = g.simplex.size;
-  for (int k = 0; k < g.simplex.size; ++k) cache.simplex[k] = {g.simplex.p[k].ia, g.simplex.p[k].ib};
+  if (tracked) {  // EPA's face and the vertex behind it (facet tracking, gjk_epa.h)
+    cache.simplexSize = 4;
+    cache.simplex = enclosing;
+  } else {
+    cache.simplexSize = g.simplex.size;
+    for (int k = 0; k < g.simplex.size; ++k) cache.simplex[k] = {g.simplex.p[k].ia, g.simplex.p[k].ib};
+  }
   return r;
 }
 

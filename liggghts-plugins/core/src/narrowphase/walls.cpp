@@ -67,7 +67,7 @@ ContactResult planeContact(const Body& particle, const PlaneWall& wall,
   if (r.status == ContactStatus::Separated) return r;
   // Phase 2: cross-section centroid (or weighted penetrating vertices), to the mid-plane
   double area = 0.0;
-  const std::vector<Vec3> section = crossSection(particle, R, wall.point, n);
+  const std::vector<Vec3> section = crossSection(particle, R, wall.point, n, deepest);
   Vec3 c = section.empty() ? Vec3::Zero() : polygonCentroid(section, area);
   if (!(area > 1e-24 * scale * scale)) {
     c = weightedPenetratingMean(x, depth, tolerance);
@@ -75,7 +75,7 @@ ContactResult planeContact(const Body& particle, const PlaneWall& wall,
   }
   r.contactPoint = c - (n.dot(c - wall.point) + 0.5 * r.overlap) * n;
   r.contactArea = area;
-  const FeatureInfo f = supportingFeature(particle, R, -n, tolerances.featureAngle);
+  const FeatureInfo f = supportingFeature(particle, R, -n, tolerances.featureAngle, deepest);
   r.featureI = f.kind;
   r.featureJ = Feature::Face;
   r.type = contactTypeOf(f.kind, Feature::Face);
@@ -116,7 +116,7 @@ ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
   const double rc = wall.radius + 0.5 * r.overlap;
   r.contactPoint = Vec3(axis.x() + rc * e.x(), axis.y() + rc * e.y(), c.z());
   if (r.status == ContactStatus::Separated) return r;
-  const FeatureInfo f = supportingFeature(particle, R, -r.normal, tolerances.featureAngle);
+  const FeatureInfo f = supportingFeature(particle, R, -r.normal, tolerances.featureAngle, deepest);
   r.featureI = f.kind;
   r.featureJ = Feature::Face;
   r.type = contactTypeOf(f.kind, Feature::Face);

@@ -376,6 +376,62 @@ TEST(NarrowPhaseFast, LastStepsSimplexThroughTheHistoryGivesTheColdAnswerWithout
                                       << " GJK iterations over " << colliding << " contacts";
 }
 
+TEST(NarrowPhaseFast, FacetTrackingEndsEpaAtOnceInALastingContact) {
+  // A lasting, penetrating contact, the cache through the history doubles as in the pair
+  // style: a colliding pair keeps EPA's final face and the vertex behind it, so next step GJK
+  // encloses the origin at once (1 iteration) and EPA's first support query returns a vertex of
+  // that face while the penetrated face of A - B is unchanged (1 iteration). Independent
+  // expectation: the cold start's answer (GJK from one support point, EPA from its tetrahedron);
+  // across the changes of the penetrated face EPA expands from the tracked tetrahedron like
+  // from any other enclosing start.
+  std::mt19937_64 rng(46);
+  for (double ar : {0.5, 1.0, 2.0}) {
+    const shape::ConvexPolyhedron a = shape::randomSpheroidPolyhedron(25, ar, 7);
+    const shape::ConvexPolyhedron b = shape::randomSpheroidPolyhedron(25, 1.0, 8);
+    double history[SeparationCache::kSize] = {};
+    Quat qi = randomRotation(rng), qj = randomRotation(rng);
+    long coldWork = 0, warmWork = 0, firstPass = 0;
+    int colliding = 0;
+    for (int step = 0; step < 400; ++step) {  // pressed, rolling and sliding by DEM-like steps
+      qi = (qi * Quat(Eigen::AngleAxisd(2e-4, Vec3(1, 0.2, -0.3).normalized()))).normalized();
+      qj = (qj * Quat(Eigen::AngleAxisd(1e-4, Vec3(0.1, 1, 0.5).normalized()))).normalized();
+      Body i{&a, {Vec3(0.0, 0.0, 0.0), qi}}, j{&b, {Vec3::Zero(), qj}};
+      // i pushed into j along x until the overlap is ~1e-3 of the size, as a grain under load
+      const Vec3 dir = Vec3(1.0, 1e-4 * step, 0.0).normalized();
+      double lo = 0.0, hi = 3.0;
+      for (int k = 0; k < 60; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        i.pose.position = mid * dir;
+        SeparationCache probe;
+        const ContactResult p = fastContact(i, j, probe);
+        (p.status == ContactStatus::Colliding && p.overlap > 1e-3) ? lo = mid : hi = mid;
+      }
+      i.pose.position = lo * dir;
+      SeparationCache cold;
+      SeparationCache warm = SeparationCache::fromArray(history);
+      const ContactResult rc = fastContact(i, j, cold);
+      const ContactResult rw = fastContact(i, j, warm);
+      ASSERT_EQ(rc.status, rw.status) << ar << " " << step;
+      if (rc.status == ContactStatus::Colliding) {
+        ++colliding;
+        EXPECT_NEAR(rw.overlap, rc.overlap, 1e-12) << ar << " " << step;
+        EXPECT_NEAR((rw.normal - rc.normal).norm(), 0.0, 1e-9) << ar << " " << step;
+        EXPECT_NEAR((rw.contactPoint - rc.contactPoint).norm(), 0.0, 1e-9) << ar << " " << step;
+        coldWork += rc.iterations;
+        warmWork += rw.iterations;
+        firstPass += rw.iterations == 2;
+      }
+      warm.toArray(history);
+    }
+    ASSERT_GT(colliding, 390) << ar;
+    // iterations = GJK passes + EPA support queries
+    EXPECT_GE(coldWork, 6L * colliding) << ar;
+    EXPECT_LE(warmWork, 2.2 * colliding) << "AR " << ar << ": cold " << coldWork << ", warm "
+                                         << warmWork << " iterations over " << colliding;
+    EXPECT_GE(firstPass, 0.8 * colliding) << ar;
+  }
+}
+
 TEST(NarrowPhaseFast, VertexAndEdgeContactsActOnTheGradientOfTheDepth) {
   // The Hertz force F = K s_n^{3/2} n at the contact point p is -grad U of U = 2/5 K s_n^{5/2}
   // only if ds_n/dx_i = -n, ds_n/dx_j = n, ds_n/dtheta_i = n x (p - x_i) and

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "idem/narrowphase/contact_manifold.h"
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/generators.h"
 #include "placement.h"
@@ -112,6 +113,40 @@ TEST(NarrowPhaseWalls, CylinderDepthIsTheFarthestCorner) {
     EXPECT_NEAR(r.overlap, depth, 1e-12);
     EXPECT_TRUE(r.normal.allFinite() && r.contactPoint.allFinite());
     EXPECT_NEAR(r.normal.z(), 0.0, 1e-15);
+  }
+}
+
+TEST(NarrowPhaseWalls, CrossSectionsIntegrateToTheVolume) {
+  // Cavalieri: the areas of the sections by parallel planes, integrated over the height,
+  // give the volume (from the shape's own mass properties, an independent computation); and
+  // every section point lies on its plane. Shapes of the paper's aspect ratios, random
+  // orientations and plane directions; the sections come from the flood fill from the lowest
+  // vertex (contact_manifold.cpp), so deep cuts are covered as well as shallow ones.
+  std::mt19937_64 rng(47);
+  for (double ar : {0.5, 1.0, 2.0}) {
+    const shape::ConvexPolyhedron s = shape::randomSpheroidPolyhedron(25, ar, 9);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Vec3 x(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+      const Body b = placed(s, x, randomRotation(rng));
+      const Mat3 R = rotationOf(b);
+      const Vec3 n = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
+      double lo = INFINITY, hi = -INFINITY;
+      for (int k = 0; k < static_cast<int>(s.vertices().size()); ++k) {
+        const double h = n.dot(vertexWorld(b, R, k));
+        lo = std::min(lo, h), hi = std::max(hi, h);
+      }
+      const int slices = 2000;  // midpoint rule: error ~ (height / slices)^2
+      double volume = 0.0;
+      for (int k = 0; k < slices; ++k) {
+        const double h = lo + (k + 0.5) * (hi - lo) / slices;
+        const std::vector<Vec3> section = crossSection(b, R, h * n, n);
+        for (const Vec3& q : section) EXPECT_NEAR(n.dot(q), h, 1e-12) << ar << " " << trial;
+        double area = 0.0;
+        polygonCentroid(section, area);
+        volume += area * (hi - lo) / slices;
+      }
+      EXPECT_NEAR(volume / s.volume(), 1.0, 1e-5) << "AR " << ar << " trial " << trial;
+    }
   }
 }
 

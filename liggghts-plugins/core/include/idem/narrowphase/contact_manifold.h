@@ -61,6 +61,8 @@ FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d
 
 /// The contact point rule above. `normal` from j to i; `overlap` s_n; witness points as in
 /// ContactResult. Returns the point and the area of the penetrating overlap polygon.
+/// `hintI`, `hintJ`: vertices near the supports of i along -normal and of j along normal (the
+/// hill-climb starts there; any vertex gives the same answer).
 struct ManifoldPoint {
   Vec3 point = Vec3::Zero();
   double area = 0.0;
@@ -69,13 +71,14 @@ struct ManifoldPoint {
 };
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
-                                  const Tolerances& tolerances);
+                                  const Tolerances& tolerances, int hintI = 0, int hintJ = 0);
 
 // --- planar polygon helpers (world frame, reusable by the walls) --------------------------
 
 /// Section of body b by the plane through p with unit normal n: the convex loop where its
-/// edges cross the plane (from the side n . (x - p) < 0).
-std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n);
+/// edges cross the plane (from the side n . (x - p) < 0). `hint`: a vertex near the lowest.
+std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
+                               int hint = 0);
 /// Sutherland–Hodgman: the part of a planar polygon with (x - p) . m >= 0.
 std::vector<Vec3> clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p,
                                      const Vec3& m);

@@ -19,10 +19,17 @@
 //     1e-12 of the size, where the EPA face distance itself carries plane-fit rounding.
 //     When the result is Touching and GJK stopped within the tolerance of the origin, GJK's
 //     closest-point direction is reported (EPA's face through the origin is then arbitrary).
+//   * Facet tracking: a colliding pair caches EPA's final face and the polytope vertex
+//     farthest behind it instead of GJK's simplex. Next step GJK finds the origin inside that
+//     tetrahedron at once and EPA starts from it; when the penetrated face of A - B has not
+//     changed, the first support query returns one of its vertices and EPA ends (as
+//     van den Bergen 2004, sec. 4.3.8, suggests for coherent motion). The answer is EPA's
+//     from any enclosing start: the closest face of A - B to the origin.
 //
 // Warm start: the caller keeps one SeparationCache per pair and passes it back each step; it
 // holds the last normal, the last support vertices (hill-climbing hints) and the vertex pairs
-// of the last GJK simplex (GJK restarts from them: any points of A - B are a valid start). With
+// of the last GJK simplex, or of EPA's enclosing tetrahedron for a colliding pair (GJK
+// restarts from them: any points of A - B are a valid start). With
 // separatedEarlyOut, a cached direction that still separates the pair answers Separated
 // after two support evaluations (the gap returned is then a LOWER bound of the distance).
 #pragma once
@@ -119,6 +126,11 @@ struct EpaResult {
   double depth = 0.0;           ///< EPA face distance (see the header comment)
   Vec3 pointI = Vec3::Zero(), pointJ = Vec3::Zero();  ///< pointJ - pointI = depth * normal
   int iterations = 0;
+  /// Vertex pairs (of body i, of body j) of the final closest face and of the polytope vertex
+  /// farthest behind it: a tetrahedron that encloses the origin, so that next step's GJK ends
+  /// at once from it and EPA starts with this face (facet tracking: one support query when the
+  /// penetrated face of A - B is unchanged).
+  std::array<std::array<int, 2>, 4> enclosing{};
 };
 
 /// EPA seeded by a GJK simplex that contains or touches the origin.
