@@ -205,8 +205,11 @@ EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
   r.iterations = iterations;
   // facet tracking (gjk_epa.h): this face and the vertex farthest behind it
   int back = face.v[0];
-  for (int k = 0; k < static_cast<int>(poly.verts.size()); ++k)
-    if (face.n.dot(poly.verts[k].w) < face.n.dot(poly.verts[back].w)) back = k;
+  double backHeight = face.n.dot(poly.verts[back].w);
+  for (int k = 0; k < static_cast<int>(poly.verts.size()); ++k) {
+    const double height = face.n.dot(poly.verts[k].w);
+    if (height < backHeight) back = k, backHeight = height;
+  }
   const int tetra[4] = {face.v[0], face.v[1], face.v[2], back};
   for (int k = 0; k < 4; ++k) r.enclosing[k] = {poly.verts[tetra[k]].ia, poly.verts[tetra[k]].ib};
   r.converged = converged;
