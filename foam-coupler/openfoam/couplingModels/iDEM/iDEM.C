@@ -97,7 +97,7 @@ Foam::idem::couplingModels::iDEM::iDEM
     ),
     nu_(0),
     shapesFile_(coeffs_.lookupOrDefault<fileName>("shapes", "shapes.idem")),
-    search_(fields.mesh),
+    cells_(fields.mesh),
     finished_(false),
     exchanges_(0),
     lastDemTime_(0),
@@ -434,22 +434,7 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
             hint >= 0 && last.exchange == exchanges_ - 1 && last.count > 0
          && pos[tag].x == last.position.x && pos[tag].y == last.position.y
          && pos[tag].z == last.position.z && deq[tag] == last.diameter;
-        label cell = -1;
-        if
-        (
-            still
-         || (
-                hint >= 0 && hint < mesh.nCells()
-             && (voidFraction_->insideCell(x, 0, hint) || mesh.pointInCell(x, hint))
-            )
-        )
-        {
-            cell = hint;
-        }
-        else
-        {
-            cell = search_.findCell(x, hint, true);
-        }
+        const label cell = still ? hint : cells_.findCell(x, hint);
         hint = cell;
         if (cell < 0)
         {
@@ -479,7 +464,7 @@ void Foam::idem::couplingModels::iDEM::beforeFluidStep()
         }
         else
         {
-            voidFraction_->shares(x, deq[tag], cell, search_, weights_);
+            voidFraction_->shares(x, deq[tag], cell, cells_, weights_);
         }
         last.exchange = exchanges_;
         last.position = pos[tag];

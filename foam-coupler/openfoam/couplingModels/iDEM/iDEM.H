@@ -93,7 +93,7 @@ SourceFiles
 #include "couplingModel.H"
 #include "voidFractionModel.H"
 #include "dragModel.H"
-#include "meshSearch.H"
+#include "cellLocator.H"
 #include "OFstream.H"
 
 namespace idem { namespace exchange { class SharedMemoryChannel; } }
@@ -135,7 +135,7 @@ class iDEM
 
     // State
 
-        meshSearch search_;
+        cellLocator cells_;
         std::unique_ptr<::idem::exchange::SharedMemoryChannel> channel_;
         std::vector<label> cellHint_;
         bool finished_;

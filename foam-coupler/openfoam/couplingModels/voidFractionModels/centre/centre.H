@@ -52,7 +52,7 @@ public:
     virtual void shares
     (
         const point&, const scalar, const label centreCell,
-        const meshSearch&, DynamicList<cellWeight>& out
+        const cellLocator&, DynamicList<cellWeight>& out
     ) const
     {
         out.append(cellWeight{centreCell, 1.0});

@@ -3,7 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "divided.H"
-#include "meshSearch.H"
+#include "cellLocator.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -55,14 +55,14 @@ void Foam::idem::voidFractionModels::divided::shares
     const point& x,
     const scalar d,
     const label centreCell,
-    const meshSearch& search,
+    const cellLocator& cells,
     DynamicList<cellWeight>& out
 ) const
 {
     const label start = out.size();
     const scalar w = 1.0/unitPoints_.size();
     const scalar R = 0.5*d*radiusFactor_;
-    if (insideCell(x, R, centreCell))
+    if (cells.insideCell(x, R, centreCell))
     {
         out.append(cellWeight{centreCell, 1});
         return;
@@ -71,12 +71,8 @@ void Foam::idem::voidFractionModels::divided::shares
     for (const vector& u : unitPoints_)
     {
         const point p = x + R*u;
-        label cell = centreCell;
-        if (!insideCell(p, 0, centreCell) && !mesh_.pointInCell(p, centreCell))
-        {
-            cell = search.findCell(p, centreCell, true);
-            if (cell < 0) cell = centreCell;   // outside: keep the volume here
-        }
+        label cell = cells.findCell(p, centreCell);
+        if (cell < 0) cell = centreCell;   // outside this processor's cells: keep the volume here
         // merge with an existing share of this particle
         bool merged = false;
         for (label k = start; k < out.size(); ++k)

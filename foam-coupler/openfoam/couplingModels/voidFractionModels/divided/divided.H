@@ -73,7 +73,7 @@ public:
     virtual void shares
     (
         const point& x, const scalar d, const label centreCell,
-        const meshSearch& search, DynamicList<cellWeight>& out
+        const cellLocator& cells, DynamicList<cellWeight>& out
     ) const;
 };
 

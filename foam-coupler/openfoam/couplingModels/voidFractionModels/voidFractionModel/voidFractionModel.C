@@ -24,21 +24,8 @@ Foam::idem::voidFractionModel::voidFractionModel
     mesh_(mesh),
     coeffs_(dict.optionalSubDict(type + "Coeffs")),
     minimum_(dict.lookupOrDefault<scalar>("minimum", 0.1)),
-    sweeps_(dict.lookupOrDefault<label>("redistributionSweeps", 20)),
-    faceNormal_(mesh.nFaces()),
-    faceWarp_(mesh.nFaces(), 0)
+    sweeps_(dict.lookupOrDefault<label>("redistributionSweeps", 20))
 {
-    const pointField& pts = mesh.points();
-    forAll(faceWarp_, facei)
-    {
-        const vector n = mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]);
-        faceNormal_[facei] = n;
-        const point& c = mesh.faceCentres()[facei];
-        for (const label pointi : mesh.faces()[facei])
-        {
-            faceWarp_[facei] = max(faceWarp_[facei], mag((pts[pointi] - c) & n));
-        }
-    }
     if (!(minimum_ > 0 && minimum_ < 1))
     {
         FatalIOErrorInFunction(dict)
@@ -293,21 +280,3 @@ Foam::idem::voidFractionModel::setVoidfraction
     return result;
 }
 
-
-bool Foam::idem::voidFractionModel::insideCell
-(
-    const point& x,
-    const scalar R,
-    const label c
-) const
-{
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& owner = mesh_.faceOwner();
-    for (const label facei : mesh_.cells()[c])
-    {
-        // outward unit normal of the face seen from cell c
-        const vector n = (owner[facei] == c ? 1 : -1)*faceNormal_[facei];
-        if (((Cf[facei] - x) & n) <= R + faceWarp_[facei]) return false;
-    }
-    return true;
-}

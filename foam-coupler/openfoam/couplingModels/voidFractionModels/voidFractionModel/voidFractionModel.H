@@ -63,10 +63,9 @@ SourceFiles
 
 namespace Foam
 {
-class meshSearch;
-
 namespace idem
 {
+class cellLocator;
 
 //- One share of a particle: cell index and fraction of the particle's volume
 struct cellWeight
@@ -91,18 +90,7 @@ protected:
     //- Maximum number of neighbour sweeps for the excess volume
     const label sweeps_;
 
-    //- Per face: the unit normal (owner -> neighbour) and the largest distance of its
-    //  points from its mean plane, for insideCell
-    vectorField faceNormal_;
-    scalarField faceWarp_;
-
 public:
-
-    //- True if the ball (x, R) lies behind every face plane of cell c, each by more than
-    //  the face's warp: then x (and the whole ball) is inside c, without OpenFOAM's
-    //  tetrahedral point-in-cell test (R = 0 tests the point). False means "near a face
-    //  or outside": ask mesh.pointInCell.
-    bool insideCell(const point& x, const scalar R, const label c) const;
 
     TypeName("voidFractionModel");
 
@@ -130,7 +118,7 @@ public:
         const point& x,
         const scalar d,
         const label centreCell,
-        const meshSearch& search,
+        const cellLocator& cells,
         DynamicList<cellWeight>& out
     ) const = 0;
 
