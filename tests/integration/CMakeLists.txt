@@ -14,6 +14,13 @@ endif()
 if(TARGET idemFoam)
   list(APPEND _env "IDEMFOAM=$<TARGET_FILE:idemFoam>")
 endif()
+# idemfoam_cell_locator's checker: the coupling's cellLocator against OpenFOAM's own search
+if(TARGET idemCouplingModels)
+  add_executable(cellLocatorCheck ${CMAKE_CURRENT_SOURCE_DIR}/idemfoam_cell_locator/cellLocatorCheck.C)
+  idem_foam_target(cellLocatorCheck)
+  target_link_libraries(cellLocatorCheck PRIVATE idemCouplingModels)
+  list(APPEND _env "CELL_LOCATOR_CHECK=$<TARGET_FILE:cellLocatorCheck>")
+endif()
 
 file(GLOB IDEM_INTEGRATION_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${IDEM_INTEGRATION_DIRS})

@@ -64,5 +64,8 @@ Foam::label Foam::idem::cellLocator::findCell
     // the cells lie within their points' box: outside it, none holds x (the box's own
     // test is inclusive, so a point on it still goes to the exact search)
     if (!bounds_.contains(x)) return -1;
-    return search_.findCell(x, hint, true);
+    // the octree (seed -1): meshSearch's walk from a seed cell follows the nearest cell
+    // centre and can stop at -1 beside the right cell (warped cells; the test of
+    // tests/integration/idemfoam_cell_locator found it)
+    return search_.findCell(x, -1, true);
 }

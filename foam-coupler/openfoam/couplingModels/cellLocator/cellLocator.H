@@ -20,7 +20,9 @@ Description
         other processor's particle, which each processor sees in the shared
         segment at every exchange.
     Only a point near a face (within its warp) or farther than one cell from
-    the hint goes to the exact test and the octree.
+    the hint goes to the exact test and the octree. (Not to meshSearch's walk
+    from a seed cell, which the coupling used before: it follows the nearest
+    cell centre and can end at -1 beside the right cell on warped cells.)
 
 SourceFiles
     cellLocator.C
