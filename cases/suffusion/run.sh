@@ -38,12 +38,13 @@ case "$SCALE" in
           # gravity the fines ride the seepage at its velocity, so the gap only delays them, and
           # the whole skeleton was integrated for nothing meanwhile. 30 mm less = 1.5 s sooner
           # at 0.02 m/s. The paper's 5 % of fines enter within 1 s (TIN 1.0, 6x the paper's
-          # rate) and the stage ends 0.3 s after the inlet closes (TEND 1.5): the fines in the
-          # skeleton are what the polyhedral DEM pays for, and with TIN 2.0 / TEND 2.5 one
-          # polyhedral shape took 107 min, not about an hour (README "Medium")
+          # rate) and the stage ends 0.5 s after the inlet closes (TEND 1.7: all but ~3 % of the
+          # fines have reached the filter by then; 11 % of the spheres' were still in flight at
+          # 1.5 s): the fines in the skeleton are what the polyhedral DEM pays for, and with
+          # TIN 2.0 / TEND 2.5 one polyhedral shape took 107 min, not about an hour (README "Medium")
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1
                 FREEZE 0 DT3 1.0e-5 CFDEVERY 20 EFINE 2.5e6 FINEFRAC 0.05
-                TSEAL 0.2 TIN 1.0 TEND 1.5 INLETGAP 0.006 INLETH 0.008); zhi=0.144; samples=64 ;;
+                TSEAL 0.2 TIN 1.0 TEND 1.7 INLETGAP 0.006 INLETH 0.008); zhi=0.144; samples=64 ;;
   paper)  # the paper's scene (Table 3 materials, DEM 4e-7 s, CFD 2e-4 s, 12 s; stages 1-2 run); the
           # stages 1-2 of medium (the same grains, regions and servo times; 25x the steps)
           vars=(NCOARSE 1500 NLAYERS 4 HLAYER 0.054 TLAYER 0.32 TCONS 0.1 DT 4.0e-7
