@@ -10,7 +10,7 @@
 # Environment: SHAPES ("sphere polyhedron"; tokens sphere, polyhedron (aspect ratio AR, folder
 # polyhedron) and polyhedron:X (aspect ratio X, folder poly_arX), e.g. "sphere polyhedron:0.5
 # polyhedron:2.0": several aspect ratios in one run), SCALE (mini | medium | paper; mini is
-# tested, medium ran to the end for spheres and polyhedra on 2 + 2 ranks (README "Medium"), paper stages 1-2 for spheres), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
+# tested, medium ran to the end for spheres (7 min) and polyhedra (~1 h) on 2 + 1 ranks (README "Medium"), paper stages 1-2 for spheres), AR (1.0, aspect ratio of the `polyhedron` token), NP (1: DEM MPI ranks), NP_CFD (1: idemFoam ranks,
 # cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
