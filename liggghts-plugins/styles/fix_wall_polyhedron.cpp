@@ -44,16 +44,10 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
     wall.centreY = point[1] + planePosition() * normal[1];
     result = np::cylinderContact(body, wall);
   } else {
-    const np::PlaneWall wall{point, normal};
-    result = np::planeContact(body, wall);
-    if (!result.colliding()) return false;  // before summing the corner springs
     // The penetrating corners as a sum of Hertz springs (a potential force: energy is kept, and
     // a face resting on the wall shares its load among its corners): the law sees the depth
     // whose Hertz force is the total, acting at the load centre moved to the mid-plane.
-    const np::VertexSpringSum springs = np::vertexSpringSum(body, wall);
-    if (springs.vertices == 0) return false;
-    result.overlap = springs.effectiveDepth;
-    result.contactPoint = springs.loadCentre - (normal.dot(springs.loadCentre - point) + 0.5 * result.overlap) * normal;
+    result = np::planeSpringContact(body, np::PlaneWall{point, normal});
   }
   if (!result.colliding()) return false;
   const BodyState state{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};

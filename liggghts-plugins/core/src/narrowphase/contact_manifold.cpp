@@ -22,12 +22,12 @@ const AngleBounds& angleBounds(double angle) {
 }  // namespace
 
 FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d,
-                              double featureAngle, int hint) {
+                              double featureAngle, int hint, bool hintIsSupport) {
   const shape::ConvexPolyhedron& s = *b.shape;
   const AngleBounds& bounds = angleBounds(featureAngle);
   const Vec3 dl = rotation.transpose() * d;
   FeatureInfo f;
-  f.vertex = s.supportIndex(dl, hint);
+  f.vertex = hintIsSupport ? hint : s.supportIndex(dl, hint);
   // Faces at the support vertex only: the face whose normal is globally nearest to d need
   // not touch the support vertex on a polyhedron with sharp, narrow normal cones.
   for (int k : s.vertexFaces(f.vertex)) {
@@ -204,10 +204,13 @@ std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, cons
 
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
-                                  const Tolerances& tolerances, int hintI, int hintJ) {
+                                  const Tolerances& tolerances, int hintI, int hintJ,
+                                  bool hintsAreSupports) {
   ManifoldPoint out;
-  const FeatureInfo fi = supportingFeature(i, Ri, -normal, tolerances.featureAngle, hintI);
-  const FeatureInfo fj = supportingFeature(j, Rj, normal, tolerances.featureAngle, hintJ);
+  const FeatureInfo fi =
+      supportingFeature(i, Ri, -normal, tolerances.featureAngle, hintI, hintsAreSupports);
+  const FeatureInfo fj =
+      supportingFeature(j, Rj, normal, tolerances.featureAngle, hintJ, hintsAreSupports);
   out.featureI = fi.kind;
   out.featureJ = fj.kind;
   const Vec3 middle = 0.5 * (witnessI + witnessJ);

@@ -115,15 +115,11 @@ void initialPolytope(const Simplex& s, Polytope& poly) {
     const Vec3 fallback = (0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized();
     poly.addFace(t[0], t[1], t[2], fallback);
   }
-  // Adjacency by matching reversed edges (4 faces: brute force).
+  // Adjacency of these four faces: edge k of face f, (v[k], v[k+1]), is shared reversed with
+  // face kAdjacent[f][k] (e.g. (a,b) of face 0 is (b,a) of face 1); the same for either flip.
+  constexpr int kAdjacent[4][3] = {{1, 2, 3}, {3, 2, 0}, {1, 3, 0}, {2, 1, 0}};
   for (int f = 0; f < 4; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int p = poly.faces[f].v[k], q = poly.faces[f].v[(k + 1) % 3];
-      for (int g = 0; g < 4; ++g)
-        for (int m = 0; m < 3; ++m)
-          if (poly.faces[g].v[m] == q && poly.faces[g].v[(m + 1) % 3] == p)
-            poly.faces[f].adj[k] = g;
-    }
+    for (int k = 0; k < 3; ++k) poly.faces[f].adj[k] = kAdjacent[f][k];
 }
 
 int closestFace(const Polytope& poly) {
@@ -235,8 +231,11 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
     if (f < 0 || !std::isfinite(poly.faces[f].dist)) return EpaResult{};
     const Vec3 n = poly.faces[f].n;
     const SupportPoint w = minkowskiSupport(pair, n, hintI, hintJ);
-    if (poly.contains(w) || n.dot(w.w) - poly.faces[f].dist <= eps)
-      return finish(poly, f, it, true);
+    if (poly.contains(w) || n.dot(w.w) - poly.faces[f].dist <= eps) {
+      EpaResult r = finish(poly, f, it, true);
+      r.support = w;
+      return r;
+    }
     poly.verts.push_back(w);
     carveVisible(poly, f, w.w, horizon);
     fanHorizon(poly, horizon, static_cast<int>(poly.verts.size()) - 1);

@@ -102,7 +102,7 @@ double supportDepth(const PosedPair& pair, const Vec3& n, int& hintI, int& hintJ
 
 /// Last phase: contact point, features and type for touching / colliding pairs.
 void finishContact(const PosedPair& pair, const Tolerances& tol, int hintI, int hintJ,
-                   ContactResult& r) {
+                   bool hintsAreSupports, ContactResult& r) {
   if (r.status == ContactStatus::Separated) {
     r.contactPoint = 0.5 * (r.witnessI + r.witnessJ);
     r.type = ContactType::None;
@@ -110,7 +110,7 @@ void finishContact(const PosedPair& pair, const Tolerances& tol, int hintI, int 
   }
   const ManifoldPoint m =
       clippedContactPoint(pair.i, pair.Ri, pair.j, pair.Rj, r.normal, r.witnessI, r.witnessJ, tol,
-                          hintI, hintJ);
+                          hintI, hintJ, hintsAreSupports);
   r.contactPoint = m.point;
   r.contactArea = m.area;
   r.featureI = m.featureI;
@@ -143,6 +143,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
   r.iterations = g.iterations;
   bool tracked = false;
+  bool hintsAreSupports = false;  // hintI, hintJ: the supports along -r.normal, r.normal
   std::array<std::array<int, 2>, 4> enclosing{};
   if (g.outcome != detail::GjkOutcome::Intersecting) {
     const double dist = g.v.norm();
@@ -160,12 +161,15 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       r.status = ContactStatus::Indeterminate;
       r.normal = start.normalized();
       r.overlap = supportDepth(pair, r.normal, hintI, hintJ);
+      hintsAreSupports = true;
       r.witnessI = vertexWorld(i, pair.Ri, hintI), r.witnessJ = vertexWorld(j, pair.Rj, hintJ);
     } else {
       r.normal = e.normal;
-      // the supports along the normal: the depth's, the contact features' and the next
-      // step's early-out hints
-      r.overlap = supportDepth(pair, r.normal, hintI, hintJ);
+      // the supports along the normal (the depth's, the contact features' and the next step's
+      // early-out hints): a converged EPA's last query was along it already
+      r.overlap = e.converged ? r.normal.dot(e.support.b - e.support.a)
+                              : supportDepth(pair, r.normal, hintI, hintJ);
+      hintsAreSupports = true;
       r.witnessI = e.pointI, r.witnessJ = e.pointJ;
       r.status = e.converged ? statusOfOverlap(r.overlap, tolerance) : ContactStatus::Indeterminate;
       // Touching with GJK stopped next to the origin: its closest-point direction is the
@@ -173,6 +177,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       const double vNorm = g.v.norm();
       if (r.status == ContactStatus::Touching && vNorm > 0.0) {
         r.normal = g.v / vNorm;
+        hintsAreSupports = false;
         r.overlap = -vNorm;
         r.witnessI = g.pointI, r.witnessJ = g.pointJ;
       } else if (e.converged) {
@@ -181,7 +186,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       }
     }
   }
-  finishContact(pair, options.tolerances, hintI, hintJ, r);
+  finishContact(pair, options.tolerances, hintI, hintJ, hintsAreSupports, r);
   cache.direction = r.normal;
   cache.hintI = hintI, cache.hintJ = hintJ;
   cache.valid = std::isfinite(r.normal.squaredNorm());

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "idem/narrowphase/contact_manifold.h"
@@ -126,12 +127,15 @@ ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
 VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall) {
   VertexSpringSum sum;
   const Mat3 R = rotationOf(particle);
+  const Vec3& p = particle.pose.position;
   const Vec3 n = wall.normal.normalized();
-  const double centreHeight = n.dot(particle.pose.position - wall.point);
+  const double centreHeight = n.dot(p - wall.point);
   double weight = 0.0;
   Vec3 weighted = Vec3::Zero();
+  sum.deepestDepth = -std::numeric_limits<double>::infinity();
   for (const Vec3& v : particle.shape->vertices()) {
     const Vec3 arm = R * v;
+    sum.deepestDepth = std::max(sum.deepestDepth, -(centreHeight + n.dot((arm + p) - p)));
     const double depth = -(centreHeight + n.dot(arm));  // relative to the centre: size-scale rounding
     if (!(depth > 0.0)) continue;
     const double w = depth * std::sqrt(depth);
@@ -141,9 +145,27 @@ VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall) {
   }
   if (weight > 0.0) {
     sum.effectiveDepth = std::cbrt(weight * weight);
-    sum.loadCentre = particle.pose.position + weighted / weight;
+    sum.loadCentre = p + weighted / weight;
   }
   return sum;
+}
+
+ContactResult planeSpringContact(const Body& particle, const PlaneWall& wall,
+                                 const Tolerances& tolerances) {
+  const VertexSpringSum springs = vertexSpringSum(particle, wall);
+  ContactResult r;
+  r.normal = wall.normal.normalized();
+  r.overlap = springs.deepestDepth;
+  r.status = statusOf(springs.deepestDepth, tolerances.touching * particle.shape->boundingRadius());
+  if (r.status != ContactStatus::Colliding) return r;
+  if (springs.vertices == 0) {  // cannot happen above the tolerance; kept as a guard
+    r.status = ContactStatus::Touching;
+    return r;
+  }
+  r.overlap = springs.effectiveDepth;
+  const Vec3& c = springs.loadCentre;
+  r.contactPoint = c - (r.normal.dot(c - wall.point) + 0.5 * r.overlap) * r.normal;
+  return r;
 }
 
 }  // namespace idem::narrowphase

@@ -199,3 +199,56 @@ TEST(NarrowPhaseWalls, VertexSpringSumIsTheGradientOfTheCornerSprings) {
     EXPECT_NEAR(-dUdtheta, moment[axis], 1e-6 * force) << "axis " << axis;
   }
 }
+
+namespace idem::narrowphase {
+namespace {
+
+using testing::placed;
+using testing::randomRotation;
+using testing::uniform;
+
+// A box rotated by R, its centre at height z over the floor: its lowest corner is at
+// z - sum_k h_k |e_z . R e_k| (h the half extents), so its depth is known without the code.
+double lowestCornerDepth(const Mat3& R, const Vec3& half, double z) {
+  double reach = 0.0;
+  for (int k = 0; k < 3; ++k) reach += half[k] * std::abs(R(2, k));
+  return reach - z;
+}
+}  // namespace
+
+TEST(NarrowPhaseWalls, PlaneSpringContactIsTheSpringSumWhereTheLowestCornerPenetrates) {
+  std::mt19937_64 rng(2026);
+  const shape::ConvexPolyhedron box = shape::box(1.0, 0.6, 0.3);
+  const Vec3 half(0.5, 0.3, 0.15);
+  const PlaneWall floor{Vec3(0.3, -0.2, 0.1), Vec3::UnitZ()};
+  int colliding = 0, apart = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const double reach = lowestCornerDepth(Q.toRotationMatrix(), half, 0.0);
+    // centre heights from 2 % above touching to 2 % of the reach below it
+    const double z = floor.point.z() + reach * uniform(rng, 0.98, 1.02);
+    const Body b = placed(box, Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), z), Q);
+    const double depth = lowestCornerDepth(Q.toRotationMatrix(), half, z - floor.point.z());
+    const ContactResult r = planeSpringContact(b, floor);
+    EXPECT_EQ(r.normal, Vec3::UnitZ());
+    if (depth < -1e-12) {
+      EXPECT_FALSE(r.colliding()) << "trial " << trial << " depth " << depth;
+      ++apart;
+      continue;
+    }
+    if (depth < 1e-12) continue;  // touching within rounding: either answer
+    ASSERT_TRUE(r.colliding()) << "trial " << trial << " depth " << depth;
+    ++colliding;
+    // the springs of the corners below the floor: (sum d^{3/2})^{2/3} and its point
+    const VertexSpringSum s = vertexSpringSum(b, floor);
+    EXPECT_NEAR(s.deepestDepth, depth, 1e-12);
+    EXPECT_EQ(r.overlap, s.effectiveDepth);
+    EXPECT_GE(r.overlap, depth * (1.0 - 1e-12));  // at least the deepest corner's own spring
+    EXPECT_NEAR(r.contactPoint.z(), floor.point.z() - 0.5 * r.overlap, 1e-12);
+    EXPECT_NEAR((r.contactPoint - s.loadCentre).head<2>().norm(), 0.0, 1e-12);
+  }
+  EXPECT_GT(colliding, 100);
+  EXPECT_GT(apart, 100);
+}
+
+}  // namespace idem::narrowphase

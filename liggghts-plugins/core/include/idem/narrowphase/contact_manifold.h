@@ -56,13 +56,16 @@ struct FeatureInfo {
   int face = -1;           ///< face at the support vertex most aligned with d
   double faceCosine = -1;  ///< n_face . d
 };
+/// `hintIsSupport`: the caller knows `hint` is a support vertex along exactly d (the narrow
+/// phase's last query was along it), so the hill-climb is skipped; the answer is the same.
 FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d,
-                              double featureAngle, int hint = 0);
+                              double featureAngle, int hint = 0, bool hintIsSupport = false);
 
 /// The contact point rule above. `normal` from j to i; `overlap` s_n; witness points as in
 /// ContactResult. Returns the point and the area of the penetrating overlap polygon.
 /// `hintI`, `hintJ`: vertices near the supports of i along -normal and of j along normal (the
-/// hill-climb starts there; any vertex gives the same answer).
+/// hill-climb starts there; any vertex gives the same answer); `hintsAreSupports`: they are
+/// the supports along exactly -normal and normal (see supportingFeature).
 struct ManifoldPoint {
   Vec3 point = Vec3::Zero();
   double area = 0.0;
@@ -71,7 +74,8 @@ struct ManifoldPoint {
 };
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
-                                  const Tolerances& tolerances, int hintI = 0, int hintJ = 0);
+                                  const Tolerances& tolerances, int hintI = 0, int hintJ = 0,
+                                  bool hintsAreSupports = false);
 
 // --- planar polygon helpers (world frame, reusable by the walls) --------------------------
 

@@ -131,6 +131,10 @@ struct EpaResult {
   /// at once from it and EPA starts with this face (facet tracking: one support query when the
   /// penetrated face of A - B is unchanged).
   std::array<std::array<int, 2>, 4> enclosing{};
+  /// When converged: the last support point, along the final face's normal (-normal), which
+  /// ended the expansion; the hints then are its vertices. Its depth normal . (b - a) is the
+  /// support-function depth s_n along `normal` (no second support query needed).
+  SupportPoint support;
 };
 
 /// EPA seeded by a GJK simplex that contains or touches the origin.

@@ -48,7 +48,19 @@ struct VertexSpringSum {
   double effectiveDepth = 0.0;
   Vec3 loadCentre = Vec3::Zero();
   int vertices = 0;
+  /// Depth of the deepest vertex, from the world-frame vertex as planeContact computes it (its
+  /// status decides whether the wall acts at all).
+  double deepestDepth = 0.0;
 };
 VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall);
+
+/// The plane contact of fix wall/polyhedron in one pass over the vertices: the status of
+/// planeContact (Colliding when the deepest vertex is deeper than the touching tolerance) and
+/// the corner springs of vertexSpringSum, with `overlap` = the effective depth s and
+/// `contactPoint` = the load centre moved to the mid-plane (s / 2 beyond the wall). The normal
+/// is the wall's; no cross-section is built (the spring sum needs none), so `contactArea` is 0
+/// and the feature fields are not set.
+ContactResult planeSpringContact(const Body& particle, const PlaneWall& wall,
+                                 const Tolerances& tolerances = {});
 
 }  // namespace idem::narrowphase
