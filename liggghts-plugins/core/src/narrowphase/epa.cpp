@@ -32,7 +32,9 @@ struct Polytope {
   std::vector<SupportPoint> verts;
   std::vector<EpaFace> faces;
 
-  int addFace(int a, int b, int c, const Vec3& fallbackNormal) {
+  /// `fallbackNormal()` gives the normal of a degenerate face (asked only then).
+  template <class Fallback>
+  int addFace(int a, int b, int c, const Fallback& fallbackNormal) {
     EpaFace f;
     f.v[0] = a, f.v[1] = b, f.v[2] = c;
     const Vec3 n = (verts[b].w - verts[a].w).cross(verts[c].w - verts[a].w);
@@ -41,7 +43,7 @@ struct Polytope {
       f.n = n / len;
       f.dist = f.n.dot(verts[a].w);
     } else {
-      f.n = fallbackNormal;  // degenerate sliver: never selected, still part of the mesh
+      f.n = fallbackNormal();  // degenerate sliver: never selected, still part of the mesh
       f.dist = kInf;
     }
     faces.push_back(f);
@@ -111,10 +113,10 @@ void initialPolytope(const Simplex& s, Polytope& poly) {
   const int a = 0, b = flip ? 2 : 1, c = flip ? 1 : 2, d = 3;
   // Faces (a,b,c), (a,d,b), (b,d,c), (c,d,a): outward for a tetrahedron with d "above" -n(abc).
   const int tri[4][3] = {{a, b, c}, {a, d, b}, {b, d, c}, {c, d, a}};
-  for (const auto& t : tri) {
-    const Vec3 fallback = (0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized();
-    poly.addFace(t[0], t[1], t[2], fallback);
-  }
+  for (const auto& t : tri)
+    poly.addFace(t[0], t[1], t[2], [&] {
+      return Vec3((0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized());
+    });
   // Adjacency of these four faces: edge k of face f, (v[k], v[k+1]), is shared reversed with
   // face kAdjacent[f][k] (e.g. (a,b) of face 0 is (b,a) of face 1); the same for either flip.
   constexpr int kAdjacent[4][3] = {{1, 2, 3}, {3, 2, 0}, {1, 3, 0}, {2, 1, 0}};
@@ -166,7 +168,7 @@ void fanHorizon(Polytope& poly, const std::vector<HorizonEdge>& horizon, int wIn
     EpaFace& g = poly.faces[h.face];
     const int p = g.v[h.edge], q = g.v[(h.edge + 1) % 3];
     const Vec3 fallback = g.n;
-    const int nf = poly.addFace(q, p, wIndex, fallback);  // invalidates g
+    const int nf = poly.addFace(q, p, wIndex, [&] { return fallback; });  // invalidates g
     poly.faces[nf].adj[0] = h.face;
     poly.faces[h.face].adj[h.edge] = nf;
     created.push_back(nf);
@@ -225,9 +227,8 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
   poly.faces.clear();
   initialPolytope(s, poly);
   const double eps = 1e-13 * scale;
-  int f = closestFace(poly);
   for (int it = 1; it <= maxIterations; ++it) {
-    f = closestFace(poly);
+    const int f = closestFace(poly);
     if (f < 0 || !std::isfinite(poly.faces[f].dist)) return EpaResult{};
     const Vec3 n = poly.faces[f].n;
     const SupportPoint w = minkowskiSupport(pair, n, hintI, hintJ);
@@ -240,7 +241,7 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
     carveVisible(poly, f, w.w, horizon);
     fanHorizon(poly, horizon, static_cast<int>(poly.verts.size()) - 1);
   }
-  f = closestFace(poly);
+  const int f = closestFace(poly);
   if (f < 0) return EpaResult{};
   return finish(poly, f, maxIterations, false);
 }

@@ -129,7 +129,12 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
   const double scale = pairScale(i, j);
   const double tolerance = options.tolerances.touching * scale;
 
-  if (options.separatedEarlyOut && cache.valid && separatedByCache(pair, cache, tolerance, r))
+  // A pair that touched last step (its cache holds the tetrahedron that enclosed the origin)
+  // nearly always still does: the separating-plane test would only cost two support queries,
+  // and GJK from that tetrahedron finds a separation as well.
+  const bool touchedLastStep = cache.simplexSize == 4;
+  if (options.separatedEarlyOut && cache.valid && !touchedLastStep &&
+      separatedByCache(pair, cache, tolerance, r))
     return r;
 
   int hintI = cache.hintI, hintJ = cache.hintJ;
