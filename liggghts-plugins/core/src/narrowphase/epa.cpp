@@ -214,18 +214,11 @@ EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
   return r;
 }
 
-}  // namespace
-
-EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hintJ, double scale,
-              int maxIterations) {
-  Simplex s = simplex;
-  if (!blowUpToTetrahedron(pair, s, hintI, hintJ, scale)) return EpaResult{};
-  // Storage kept between calls (cleared, not freed): EPA runs for every colliding pair.
-  thread_local Polytope poly;
+/// Phases 3-4 repeated from a closed polytope enclosing the origin until the closest face's
+/// support adds nothing (converged) or the iteration budget ends.
+EpaResult expand(const PosedPair& pair, Polytope& poly, int& hintI, int& hintJ, double scale,
+                 int maxIterations) {
   thread_local std::vector<HorizonEdge> horizon;
-  poly.verts.clear();
-  poly.faces.clear();
-  initialPolytope(s, poly);
   const double eps = 1e-13 * scale;
   for (int it = 1; it <= maxIterations; ++it) {
     const int f = closestFace(poly);
@@ -244,6 +237,36 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
   const int f = closestFace(poly);
   if (f < 0) return EpaResult{};
   return finish(poly, f, maxIterations, false);
+}
+
+/// Storage kept between calls (cleared, not freed): EPA runs for every colliding pair.
+Polytope& emptyPolytope() {
+  thread_local Polytope poly;
+  poly.verts.clear();
+  poly.faces.clear();
+  return poly;
+}
+
+}  // namespace
+
+EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hintJ, double scale,
+              int maxIterations) {
+  Simplex s = simplex;
+  if (!blowUpToTetrahedron(pair, s, hintI, hintJ, scale)) return EpaResult{};
+  Polytope& poly = emptyPolytope();
+  initialPolytope(s, poly);
+  return expand(pair, poly, hintI, hintJ, scale, maxIterations);
+}
+
+bool epaFromEnclosing(const PosedPair& pair, const Simplex& tetrahedron, int& hintI, int& hintJ,
+                      double scale, int maxIterations, EpaResult& result) {
+  if (tetrahedron.size != 4) return false;
+  Polytope& poly = emptyPolytope();
+  initialPolytope(tetrahedron, poly);
+  for (const EpaFace& face : poly.faces)
+    if (!(face.dist > 0.0 && std::isfinite(face.dist))) return false;
+  result = expand(pair, poly, hintI, hintJ, scale, maxIterations);
+  return true;
 }
 
 }  // namespace idem::narrowphase::detail

@@ -141,11 +141,21 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
   Vec3 start = cache.valid ? cache.direction : Vec3(i.pose.position - j.pose.position);
   if (!(start.squaredNorm() > 0.0)) start = Vec3::UnitX();
 
-  // Phase 1: GJK distance, from last step's simplex when there is one.
+  // Phase 1: GJK distance, from last step's simplex when there is one; a tetrahedron that
+  // still encloses the origin goes to EPA at once (phase 2 below).
   detail::Simplex warm;
   if (cache.valid) warm = detail::cachedSimplex(pair, cache);
-  const detail::GjkResult g =
-      detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
+  detail::GjkResult g;
+  detail::EpaResult e;
+  bool epaDone = false;
+  if (warm.size == 4 && detail::epaFromEnclosing(pair, warm, hintI, hintJ, scale,
+                                                 options.maxEpaIterations, e)) {
+    g.outcome = detail::GjkOutcome::Intersecting;
+    g.iterations = 1;
+    epaDone = true;
+  } else {
+    g = detail::gjk(pair, start, hintI, hintJ, tolerance, options.maxGjkIterations, warm);
+  }
   r.iterations = g.iterations;
   bool tracked = false;
   bool hintsAreSupports = false;  // hintI, hintJ: the supports along -r.normal, r.normal
@@ -159,8 +169,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
                                                               : statusOfOverlap(-dist, tolerance);
   } else {
     // Phase 2: EPA penetration normal; Phase 3: depth from the support functions.
-    const detail::EpaResult e =
-        detail::epa(pair, g.simplex, hintI, hintJ, scale, options.maxEpaIterations);
+    if (!epaDone) e = detail::epa(pair, g.simplex, hintI, hintJ, scale, options.maxEpaIterations);
     r.iterations += e.iterations;
     if (e.iterations == 0) {  // blow-up failed: best effort along the centre line
       r.status = ContactStatus::Indeterminate;

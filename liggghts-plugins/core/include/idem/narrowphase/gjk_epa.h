@@ -141,5 +141,12 @@ struct EpaResult {
 EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hintJ, double scale,
               int maxIterations);
 
+/// Facet tracking's shortcut: EPA straight from last step's enclosing tetrahedron (re-evaluated
+/// at the current poses) when it still strictly encloses the origin (every face's plane at a
+/// positive distance), which is GJK's first test of a warm start; false (and `result`
+/// untouched) otherwise, and GJK decides.
+bool epaFromEnclosing(const PosedPair& pair, const Simplex& tetrahedron, int& hintI, int& hintJ,
+                      double scale, int maxIterations, EpaResult& result);
+
 }  // namespace detail
 }  // namespace idem::narrowphase
