@@ -386,12 +386,20 @@ double FixPolyhedronShapes::compute_vector(int n) {
 }
 
 const idem::shape::ConvexPolyhedron& FixPolyhedronShapes::scaledShape(int i) {
-  const auto key = std::make_pair(templateOf(i), state_[i][kDiameter]);
+  const int t = templateOf(i);
+  const double diameter = state_[i][kDiameter];
+  std::uint64_t bits;
+  std::memcpy(&bits, &diameter, sizeof bits);
+  const std::uint64_t mixed = (bits ^ (bits >> 29) ^ static_cast<std::uint64_t>(t)) * 0x9E3779B97F4A7C15ull;
+  ScaledEntry& entry = scaledMemo_[mixed >> (64 - kMemoBits)];
+  if (entry.shape && entry.templateIndex == t && entry.diameter == diameter) return *entry.shape;
+  const auto key = std::make_pair(t, diameter);
   auto it = scaled_.find(key);
   if (it == scaled_.end())
     it = scaled_.emplace(key, std::make_unique<const idem::shape::ConvexPolyhedron>(
-                                  templates_[templateOf(i)]->scaled(state_[i][kDiameter]))).first;
-  return *it->second;
+                                  templates_[t]->scaled(diameter))).first;
+  entry = {t, diameter, it->second.get()};
+  return *entry.shape;
 }
 
 FixPolyhedronShapes* FixPolyhedronShapes::find(Modify* modify, Error* error, const char* caller) {

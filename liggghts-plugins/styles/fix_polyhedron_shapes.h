@@ -5,6 +5,7 @@
 #ifndef LMP_FIX_POLYHEDRON_SHAPES_H
 #define LMP_FIX_POLYHEDRON_SHAPES_H
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -92,6 +93,15 @@ class FixPolyhedronShapes : public Fix {
   std::vector<std::string> templateNames_;
   std::vector<int> typeTemplate_;
   std::map<std::pair<int, double>, std::unique_ptr<const idem::shape::ConvexPolyhedron>> scaled_;  // per atom type: template index or kSphere
+  /// Direct-mapped memo in front of scaled_ (asked twice per pair and step): the shapes never
+  /// move or go while the fix lives, so an entry stays valid.
+  struct ScaledEntry {
+    int templateIndex = -1;
+    double diameter = 0.0;
+    const idem::shape::ConvexPolyhedron* shape = nullptr;
+  };
+  static constexpr int kMemoBits = 6;
+  std::array<ScaledEntry, 1 << kMemoBits> scaledMemo_{};
   bool randomOrientation_ = true;
   unsigned long long seed_ = 0;
 
