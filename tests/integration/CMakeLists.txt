@@ -20,6 +20,11 @@ if(TARGET idemCouplingModels)
   idem_foam_target(cellLocatorCheck)
   target_link_libraries(cellLocatorCheck PRIVATE idemCouplingModels)
   list(APPEND _env "CELL_LOCATOR_CHECK=$<TARGET_FILE:cellLocatorCheck>")
+  # idemfoam_voidfraction_divided's: the divided model's shares for listed balls
+  add_executable(dividedSharesCheck ${CMAKE_CURRENT_SOURCE_DIR}/idemfoam_voidfraction_divided/dividedSharesCheck.C)
+  idem_foam_target(dividedSharesCheck)
+  target_link_libraries(dividedSharesCheck PRIVATE idemCouplingModels)
+  list(APPEND _env "DIVIDED_SHARES_CHECK=$<TARGET_FILE:dividedSharesCheck>")
 endif()
 
 file(GLOB IDEM_INTEGRATION_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -7,6 +7,9 @@
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
+#include <algorithm>
+#include <cmath>
+
 namespace Foam
 {
 namespace idem
@@ -17,6 +20,56 @@ namespace voidFractionModels
     addToRunTimeSelectionTable(voidFractionModel, divided, dictionary);
 }
 }
+}
+
+
+namespace
+{
+
+// Fractional part of a non-negative number
+inline Foam::scalar frac(const Foam::scalar a) { return a - std::floor(a); }
+
+} // End anonymous namespace
+
+
+Foam::List<Foam::vector>
+Foam::idem::voidFractionModels::divided::unitBallSamples(const label N)
+{
+    // N/2 points p_i in the upper half ball and their mirrors -p_i (odd N: the centre too).
+    // The three coordinates of p_i come from three independent sequences in i, so the
+    // radius, the height and the azimuth are uncorrelated:
+    //   height  z_i = (i + 1/2)/M                 equal-area bands of the hemisphere
+    //   azimuth phi_i = 2 pi frac((i + 1/2)/g)     g = golden ratio (Fibonacci spiral)
+    //   radius  r_i = ((rank_i + 1/2)/M)^(1/3)    equal-volume shells; rank_i = rank of
+    //                                              frac(1/2 + i/p^2), p = plastic number
+    // (a single index k for radius and height, as before, put the inner points at the top
+    // and the outer ones at the bottom: the points' centroid lay 0.107 radii below the
+    // centre). The mirror pairs put the centroid exactly at the centre in every direction,
+    // so the share of a face's side averaged over the face's position is exact; the offset
+    // 1/2 in phi keeps every point off the coordinate planes through the centre.
+    const scalar golden = 0.5*(1 + Foam::sqrt(5.0));
+    const scalar plastic = 1.32471795724474602596;
+    const label M = N/2;
+    List<scalar> key(M);
+    forAll(key, i) key[i] = frac(0.5 + i/(plastic*plastic));
+    labelList order(M);
+    forAll(order, i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](label a, label b) { return key[a] < key[b]; });
+    labelList rank(M);
+    forAll(order, k) rank[order[k]] = k;
+
+    List<vector> points(N, Zero);       // odd N: the last one stays the centre
+    for (label i = 0; i < M; ++i)
+    {
+        const scalar r = Foam::cbrt((rank[i] + 0.5)/M);
+        const scalar z = (i + 0.5)/M;
+        const scalar rho = Foam::sqrt(max(1 - z*z, scalar(0)));
+        const scalar phi = constant::mathematical::twoPi*frac((i + 0.5)/golden);
+        const vector p = r*vector(rho*Foam::cos(phi), rho*Foam::sin(phi), z);
+        points[2*i] = p;
+        points[2*i + 1] = -p;
+    }
+    return points;
 }
 
 
@@ -37,16 +90,7 @@ Foam::idem::voidFractionModels::divided::divided
             << "divided: 'samples' must be >= 1 and 'radiusFactor' > 0; got samples "
             << N << ", radiusFactor " << radiusFactor_ << exit(FatalIOError);
     }
-    // Equal-volume shells, Fibonacci-spiral directions (golden angle)
-    const scalar golden = constant::mathematical::pi*(3 - Foam::sqrt(5.0));
-    forAll(unitPoints_, k)
-    {
-        const scalar r = Foam::cbrt((k + 0.5)/N);
-        const scalar z = 1 - 2*(k + 0.5)/N;
-        const scalar rho = Foam::sqrt(max(1 - z*z, scalar(0)));
-        const scalar phi = golden*k;
-        unitPoints_[k] = r*vector(rho*Foam::cos(phi), rho*Foam::sin(phi), z);
-    }
+    unitPoints_ = unitBallSamples(N);
 }
 
 
@@ -71,6 +115,8 @@ void Foam::idem::voidFractionModels::divided::shares
     for (const vector& u : unitPoints_)
     {
         const point p = x + R*u;
+        // the centre cell as the hint: a point on one of its faces is held by both cells
+        // and findCell answers the hint
         label cell = cells.findCell(p, centreCell);
         if (cell < 0) cell = centreCell;   // outside this processor's cells: keep the volume here
         // merge with an existing share of this particle
