@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <new>
@@ -228,6 +229,19 @@ SegmentStatus inspectSegment(const std::string& name) {
   return describe(name, peek);
 }
 
+int launcherPeerPid() {
+  const char* text = std::getenv("IDEM_PEER_PID");
+  if (text == nullptr || *text == '\0') return 0;
+  char* end = nullptr;
+  const long pid = std::strtol(text, &end, 10);
+  return (*end == '\0' && pid > 0 && pid <= INT_MAX) ? static_cast<int>(pid) : 0;
+}
+
+bool launcherPeerExited() {
+  const int pid = launcherPeerPid();
+  return pid > 0 && !detail::isAlive({pid, 0});
+}
+
 std::optional<FieldSet> offeredFields(const std::string& name) {
   validateName(name);
   HeaderPeek peek(name);
@@ -417,6 +431,11 @@ std::unique_ptr<SharedMemoryChannel> SharedMemoryChannel::open(const std::string
     const int fd = shm_open(name.c_str(), O_RDWR, 0);
     if (fd < 0) {
       if (errno != ENOENT) throw ExchangeError(errnoText("cannot open segment", name));
+      if (launcherPeerExited()) {
+        throw ExchangeError(me + ": the " + sideName(peerOf(who.side)) + " side (pid " +
+                            std::to_string(launcherPeerPid()) +
+                            ", IDEM_PEER_PID) exited before creating segment " + name);
+      }
       waitedFor = "it does not exist";
       continue;
     }
@@ -607,6 +626,11 @@ bool SharedMemoryChannel::checkSide(Side side, const char* waitingFor) const {
   const bool attachOverdue = now - attachStartNs_ > options_.attachTimeout.count() * kNsPerMs;
   const std::uint32_t ranks = block.ranks.load(std::memory_order_acquire);
   if (ranks == 0) {
+    if (side != who_.side && launcherPeerExited()) {
+      throw failure(PeerFailure::Kind::Died, launcherPeerPid(),
+                    "the " + name + " side (pid " + std::to_string(launcherPeerPid()) +
+                        ", IDEM_PEER_PID) exited before attaching to segment " + name_);
+    }
     if (attachOverdue) {
       throw failure(PeerFailure::Kind::NeverAttached, 0,
                     "the " + name + " side never attached to segment " + name_ + " within " +

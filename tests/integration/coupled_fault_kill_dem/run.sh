@@ -12,8 +12,8 @@ source "$(dirname "$0")/../coupled_fault_lib/common.sh"
 fault_case kill_dem
 start_dem
 start_cfd
-if ! wait_log "$CASE/cfd/log.idemFoam" '^Time = 0.5$' 40; then
-    echo "FAIL: the coupled run did not reach t = 0.5 s within 40 s"; tail -n 20 "$CASE/cfd/log.idemFoam"
+if ! wait_log "$CASE/cfd/log.idemFoam" '^Time = 0.5$' $((START + 40)); then
+    echo "FAIL: the coupled run did not reach t = 0.5 s within $((START + 40)) s"; tail -n 20 "$CASE/cfd/log.idemFoam"
     kill_group "$DEM_PID"; kill_group "$CFD_PID"; exit 1
 fi
 kill -KILL "$DEM_PID"; wait "$DEM_PID" 2>/dev/null

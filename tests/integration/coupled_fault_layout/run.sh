@@ -1,10 +1,11 @@
 #!/bin/bash
-# Fault: the two sides disagree on the layout of the exchange. Attach timeout 5 s on both sides.
+# Fault: the two sides disagree on the layout of the exchange. Attach timeout 60 s on both sides.
 #   A. idemFoam's models need fields the DEM side does not send: 'area projected' needs the
 #      orientation and shape template of each particle, fix couple/foam of a sphere run sends
 #      neither. idemFoam must stop naming the missing field; the DEM side must learn it through
 #      the segment and stop too, at once (well before its 5 s attach timeout), naming the
-#      rejection and the reason - not "the CFD side never attached".
+#      rejection and the reason - not "the CFD side never attached". idemFoam is given
+#      the attach timeout to stop (it waits for the DEM program to start and create the segment).
 #   B. 'implicit yes' on the CFD side, 'implicit no' on the DEM side (which then sends no
 #      exchange coefficient and fluid velocity arrays): both stop at once, both name the missing
 #      exchangeCoefficient and the remedy ('implicit yes' on the DEM side).

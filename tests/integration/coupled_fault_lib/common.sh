@@ -9,7 +9,11 @@ source "$(dirname "${BASH_SOURCE[0]}")/../coupled_lib/common.sh"
 set +e          # the tests look at exit codes themselves
 FAULT_LIB="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 STALL=3         # stall timeout of both sides [s]
-ATTACH=5        # attach timeout of both sides [s]
+# attach timeout of both sides [s]: a backstop, not the test of a missing peer (the peer's pid,
+# IDEM_PEER_PID, is); longer than any start-up (a singleton liggghts-idem took 5.4 s to start in
+# a minimal Debian 12 root and the 5 s used before failed seven of these tests there)
+ATTACH="${ATTACH:-60}"
+START=60        # s allowed for a program to start and reach its first line of output
 FAILS=0
 ok()   { echo "ok   $*"; }
 bad()  { echo "FAIL $*"; FAILS=$((FAILS + 1)); }
@@ -38,13 +42,17 @@ fault_case() {
 
 # start_dem / start_cfd: in the background, each in its own process group, log in the case;
 # set DEM_PID / CFD_PID.
+# idemFoam gets the pid of a DEM process started before it and still running as IDEM_PEER_PID
+# (as idem-run does), so it stops at once if that process exits before creating the segment.
 start_dem() {
     (cd "$CASE/dem" && exec setsid "$LIGGGHTS_IDEM" -in in.liggghts -log none -var segment "$SEG" \
         > log.liggghts 2>&1 < /dev/null) &
     DEM_PID=$!
 }
 start_cfd() {
-    (cd "$CASE/cfd" && exec setsid "$IDEMFOAM" > log.idemFoam 2>&1 < /dev/null) &
+    local peer=""
+    if [ -n "${DEM_PID:-}" ] && kill -0 "$DEM_PID" 2>/dev/null; then peer="$DEM_PID"; fi
+    (cd "$CASE/cfd" && IDEM_PEER_PID="$peer" exec setsid "$IDEMFOAM" > log.idemFoam 2>&1 < /dev/null) &
     CFD_PID=$!
 }
 # wait_log FILE PATTERN SECONDS: true once FILE has a line matching PATTERN

@@ -12,7 +12,7 @@ source "$(dirname "$0")/../coupled_fault_lib/common.sh"
 fault_case stale 0.2
 
 start_dem
-wait_log "$CASE/dem/log.liggghts" "created segment" 10 || { echo "FAIL: the first DEM run did not create the segment"; kill_group "$DEM_PID"; exit 1; }
+wait_log "$CASE/dem/log.liggghts" "created segment" "$START" || { echo "FAIL: the first DEM run did not create the segment"; kill_group "$DEM_PID"; exit 1; }
 kill -KILL "$DEM_PID"; wait "$DEM_PID" 2>/dev/null; DEAD_PID=$DEM_PID
 if [ -e "/dev/shm/${SEG#/}" ]; then ok "leftover segment $SEG of the killed run (pid $DEAD_PID) exists"; else bad "killing the DEM side left no segment: nothing to test"; fi
 status="$("$IDEM_SEGMENT_TOOL" status "$SEG" 2>&1)"
@@ -26,7 +26,7 @@ elif ! kill -0 "$CFD_PID" 2>/dev/null; then bad "idemFoam stopped instead of wai
 else ok "idemFoam waits and did not attach to the stale segment"; fi
 
 start_dem
-wait_exit "$DEM_PID" 50; DEM_RC=$RC
+wait_exit "$DEM_PID" $((START + 50)); DEM_RC=$RC
 wait_exit "$CFD_PID" 20; CFD_RC=$RC
 [ "$DEM_RC" = running ] && kill_group "$DEM_PID"; [ "$CFD_RC" = running ] && kill_group "$CFD_PID"
 if [ "$DEM_RC" = 0 ] && [ "$CFD_RC" = 0 ]; then ok "the new run completed: DEM exit 0, CFD exit 0"

@@ -9,8 +9,8 @@ source "$(dirname "$0")/../coupled_fault_lib/common.sh"
 fault_case stall
 start_dem
 start_cfd
-if ! wait_log "$CASE/cfd/log.idemFoam" '^Time = 0.3$' 40; then
-    echo "FAIL: the coupled run did not reach t = 0.3 s within 40 s"; kill_group "$DEM_PID"; kill_group "$CFD_PID"; exit 1
+if ! wait_log "$CASE/cfd/log.idemFoam" '^Time = 0.3$' $((START + 40)); then
+    echo "FAIL: the coupled run did not reach t = 0.3 s within $((START + 40)) s"; kill_group "$DEM_PID"; kill_group "$CFD_PID"; exit 1
 fi
 kill -STOP "$DEM_PID"
 echo "stopped the DEM process (pid $DEM_PID, SIGSTOP) at CFD time $(cfd_time) s"

@@ -200,6 +200,13 @@ void Foam::idem::couplingModels::iDEM::openChannel()
     std::optional<ex::FieldSet> offered;
     while (!(offered = ex::offeredFields(segment_)))
     {
+        if (ex::launcherPeerExited())
+        {
+            FatalErrorInFunction
+                << "iDEM: the DEM side (pid " << ex::launcherPeerPid() << ", IDEM_PEER_PID)"
+                << " exited before creating the exchange segment " << segment_
+                << "; see its log." << exit(FatalError);
+        }
         if (std::chrono::steady_clock::now() > deadline)
         {
             FatalErrorInFunction

@@ -48,7 +48,10 @@ struct ChannelOptions {
   /// A peer whose heartbeat is older than this is reported as stalled.
   std::chrono::milliseconds stallTimeout{5000};
   /// How long open() waits for the segment to appear, and how long a side waits for the
-  /// peer's ranks to attach before reporting that the peer never came.
+  /// peer's ranks to attach before reporting that the peer never came: a backstop for a peer
+  /// that runs but never attaches. A peer named by IDEM_PEER_PID that exits is reported at
+  /// once (launcherPeerPid). Allow for a slow start-up: a singleton Open MPI program took
+  /// 5.4 s to start in a minimal Debian 12 root.
   std::chrono::milliseconds attachTimeout{60000};
   /// Longest sleep of a wait between two checks of the peer's liveness.
   std::chrono::milliseconds pollInterval{5};
@@ -175,6 +178,16 @@ SegmentStatus inspectSegment(const std::string& name);
 /// fields (the CFD side: what its models read) open a segment whose creator chose the set:
 /// wait for offeredFields(), check it contains what is needed, then open(name, who, *offered).
 std::optional<FieldSet> offeredFields(const std::string& name);
+
+/// The peer process named by the launcher in the environment variable IDEM_PEER_PID (the pid
+/// of the other program, or of the mpirun that runs it; idem-run sets it for both sides), or 0
+/// if it is unset or not a pid. A side waiting for its peer to start or to attach stops as soon
+/// as that process has exited (peerExitedBeforeAttach), instead of waiting out attachTimeout:
+/// liveness, not the clock, tells a missing peer from a slowly starting one.
+int launcherPeerPid();
+
+/// True if launcherPeerPid() names a process that no longer runs (false if none is named).
+bool launcherPeerExited();
 
 /// Tells the creator of segment `name` that side `who.side` refuses it, with `reason` (e.g. a
 /// field its models need is not carried): the creator's next wait ends at once with a
