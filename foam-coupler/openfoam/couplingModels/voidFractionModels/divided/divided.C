@@ -42,11 +42,13 @@ Foam::idem::voidFractionModels::divided::unitBallSamples(const label N)
     //   azimuth phi_i = 2 pi frac((i + 1/2)/g)     g = golden ratio (Fibonacci spiral)
     //   radius  r_i = ((rank_i + 1/2)/M)^(1/3)    equal-volume shells; rank_i = rank of
     //                                              frac(1/2 + i/p^2), p = plastic number
-    // (a single index k for radius and height, as before, put the inner points at the top
-    // and the outer ones at the bottom: the points' centroid lay 0.107 radii below the
-    // centre). The mirror pairs put the centroid exactly at the centre in every direction,
-    // so the share of a face's side averaged over the face's position is exact; the offset
-    // 1/2 in phi keeps every point off the coordinate planes through the centre.
+    // Radius and height must not follow one index: the inner points would sit at the top and
+    // the outer ones at the bottom (centroid 0.107 R below the centre with r and z both from
+    // k, a bias of the shares along z). The mirror pairs put the centroid exactly at the
+    // centre in every direction, so the share of a face's side averaged over the face's
+    // position is exact; with the offset 1/2 in phi (irrational multiples of 2 pi) no point
+    // lies exactly on a coordinate plane through the centre, so a ball centred on a face of
+    // an axis-aligned mesh has no point on it (such a point would count for the centre cell).
     const scalar golden = 0.5*(1 + Foam::sqrt(5.0));
     const scalar plastic = 1.32471795724474602596;
     const label M = N/2;
