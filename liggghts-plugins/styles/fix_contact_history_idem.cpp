@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "atom.h"
@@ -173,6 +174,12 @@ long FixContactHistoryIdem::recordIndex(int i, tagint partner, bool create) {
   return index;
 }
 
+bool FixContactHistoryIdem::holdsRecord(int i, tagint partner) const {
+  for (int k = 0; k < npartner_[i]; ++k)
+    if (chunkOf(slot(i, k)).partner[position(slot(i, k))] == partner) return true;
+  return false;
+}
+
 double* FixContactHistoryIdem::find(int i, tagint partner, bool create) {
   const long index = recordIndex(i, partner, create);
   return index < 0 ? nullptr : values(index);
@@ -294,25 +301,59 @@ int FixContactHistoryIdem::unpack_exchange(int nlocal, double* buf) {
   return m;
 }
 
-// Restart record of one atom: [count, historySize, npartner, (partner, values...) x npartner].
-int FixContactHistoryIdem::size_restart(int i) { return 3 + npartner_[i] * (1 + historySize_); }
+// Restart record of one atom: [count, historySize, npartner, (partner, values...) x npartner],
+// npartner counting, under oneRecordPerPair, the records its partners hold for it.
+void FixContactHistoryIdem::collectPartnerRecords() {
+  const int nlocal = atom->nlocal;
+  partnerRecords_.assign(oneRecordPerPair_ ? nlocal : 0, {});
+  if (!oneRecordPerPair_) return;
+  std::unordered_map<tagint, int> local;  // not atom->map: it may be off or stale here
+  local.reserve(2 * static_cast<size_t>(nlocal));
+  for (int i = 0; i < nlocal; ++i) local.emplace(atom->tag[i], i);
+  for (int a = 0; a < nlocal; ++a)
+    for (int k = 0; k < npartner_[a]; ++k) {
+      const long r = slot(a, k);
+      const auto b = local.find(partnerAt(r));
+      if (b == local.end() || holdsRecord(b->second, atom->tag[a])) continue;
+      partnerRecords_[b->second].emplace_back(r, atom->tag[a]);
+    }
+}
+
+int FixContactHistoryIdem::size_restart(int i) {
+  if (i == 0) collectPartnerRecords();
+  const int extra = i < static_cast<int>(partnerRecords_.size())
+                        ? static_cast<int>(partnerRecords_[i].size()) : 0;
+  return 3 + (npartner_[i] + extra) * (1 + historySize_);
+}
 
 // Over all ranks: LAMMPS's Modify::write_restart stores rank 0's value, and read_restart sizes
 // every atom's extra-data row from it (LAMMPS's own fix neigh/history reduces the same way). A
 // rank-local maximum let a rank whose atoms had more partners than rank 0's overrun the rows
 // on reading (found: medium polyhedra, stage 2 written on 2 ranks).
 int FixContactHistoryIdem::maxsize_restart() {
+  collectPartnerRecords();
   int most = 0;
-  for (int i = 0; i < atom->nlocal; ++i) most = std::max(most, npartner_[i]);
+  for (int i = 0; i < atom->nlocal; ++i)
+    most = std::max(most, npartner_[i] + (oneRecordPerPair_ ? static_cast<int>(partnerRecords_[i].size()) : 0));
   int mostEverywhere = 0;
   MPI_Allreduce(&most, &mostEverywhere, 1, MPI_INT, MPI_MAX, world);
   return 3 + mostEverywhere * (1 + historySize_);
 }
 
 int FixContactHistoryIdem::pack_restart(int i, double* buf) {
+  if (i == 0 || i >= static_cast<int>(partnerRecords_.size())) collectPartnerRecords();
   buf[0] = size_restart(i);
   buf[1] = historySize_;
-  return 2 + pack_exchange(i, buf + 2);
+  int m = 2 + pack_exchange(i, buf + 2);
+  if (!oneRecordPerPair_) return m;
+  const auto& theirs = partnerRecords_[i];
+  buf[2] = ubuf(npartner_[i] + static_cast<int>(theirs.size())).d;
+  for (const auto& [r, ownerTag] : theirs) {  // the partner's record, seen from this atom
+    buf[m++] = ubuf(ownerTag).d;
+    const double* v = valuesAt(r);
+    for (int d = 0; d < historySize_; ++d) buf[m++] = v[d];
+  }
+  return m;
 }
 
 void FixContactHistoryIdem::unpack_restart(int nlocal, int nth) {

@@ -6,6 +6,7 @@
 #define LMP_FIX_CONTACT_HISTORY_IDEM_H
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "fix.h"
@@ -58,6 +59,12 @@ class FixContactHistoryIdem : public Fix {
   int maxsize_restart() override;
 
   int historySize() const { return historySize_; }
+  /// Whether a contact between two local atoms keeps one record (on the lower-tag atom a)
+  /// instead of one with each atom: right on one rank only, where no atom changes rank. The
+  /// pair styles set it; restart files still get a record for each atom of a pair (the
+  /// missing one written from a's), so that they can be read on any number of ranks.
+  void setOneRecordPerPair(bool one) { oneRecordPerPair_ = one; }
+  bool oneRecordPerPair() const { return oneRecordPerPair_; }
   void beginSweep() { ++sweep_; }
   /// The history values of the contact of local atom i with `partner`; with create, a new
   /// zeroed record is made when there is none. Returns nullptr if absent and !create.
@@ -115,7 +122,14 @@ class FixContactHistoryIdem : public Fix {
   template <class Keep>
   void compact(Keep keep);
 
+  /// For restart files under oneRecordPerPair: per local atom, the records that its partners
+  /// hold for it and it lacks (built at the first size_restart / maxsize_restart of a write).
+  void collectPartnerRecords();
+  bool holdsRecord(int i, tagint partner) const;  // without marking it visited
+  std::vector<std::vector<std::pair<long, tagint>>> partnerRecords_;  // record, its holder's tag
+
   int historySize_ = 0;
+  bool oneRecordPerPair_ = false;
   int blockSize_ = 0;  // records per block
   int slotBits_ = 0, chunkBits_ = 0;
   long slotMask_ = 0, chunkMask_ = 0;

@@ -127,6 +127,10 @@ void PairHertzMindlin::init_style() {
     history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(kHistoryFixId)]);
   }
 
+  // One rank: no atom ever changes rank, so a contact between two local atoms needs one
+  // record (a's). On several ranks both atoms keep one, so that the record goes along
+  // with whichever atom migrates (LIGGGHTS moves atoms between ranks in many commands).
+  history_->setOneRecordPerPair(comm->nprocs == 1);
   if (history_->historySize() != TangentialHistory::kSize + geometryHistorySize()) {
     const std::string msg = std::string(styleName()) +
                             ": the contact history of an earlier pair style is still defined; "
@@ -185,6 +189,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
   const double dt = update->dt;
 
   const bool keepsGeometry = geometryHistorySize() > 0;
+  const bool onePerPair = history_->oneRecordPerPair();
   const int historySize = history_->historySize();
   if (recordContacts_) contacts_.clear();
   const int inum = list->inum;
@@ -231,12 +236,15 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       const int a = swapped ? j0 : i0;
       const int b = swapped ? i0 : j0;
       const bool localA = a < nlocal, localB = b < nlocal;
+      // The record lives with a, and with b only where a is not this rank's to update (a
+      // ghost); see FixContactHistoryIdem::setOneRecordPerPair.
+      const bool recordOnB = localB && !(onePerPair && localA);
       // An opened contact: its records are zeroed in place (erased at the next list build).
       auto closeRecords = [&]() {
         if (records.a == kAbsent) return;
         if (records.a == kUnknown) {  // a record from before the list build may be live
           records.a = localA ? history_->recordIndex(a, tag[b], false) : -1;
-          records.b = localB ? history_->recordIndex(b, tag[a], false) : -1;
+          records.b = recordOnB ? history_->recordIndex(b, tag[a], false) : -1;
         }
         if (records.a >= 0) std::fill_n(history_->values(records.a), historySize, 0.0);
         if (records.b >= 0) std::fill_n(history_->values(records.b), historySize, 0.0);
@@ -261,10 +269,10 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
           // record never moves the others; a record erased or an atom copied does, and
           // changes the generation).
           if (localA) history_->reserveOne(a);
-          if (localB) history_->reserveOne(b);
+          if (recordOnB) history_->reserveOne(b);
           forgetStaleIndices();
           records.a = localA ? history_->recordIndex(a, tag[b], true) : -1;
-          records.b = localB ? history_->recordIndex(b, tag[a], true) : -1;
+          records.b = recordOnB ? history_->recordIndex(b, tag[a], true) : -1;
         } else {
           if (records.a >= 0) history_->markVisited(records.a);
           if (records.b >= 0) history_->markVisited(records.b);

@@ -17,7 +17,7 @@ run() {  # run NP INPUT OUT SHAPE [FROM]
   local launch=()
   [[ "$1" != 1 ]] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$1")
   "${launch[@]}" "$exe" -in "$here/$2" -var dir "$here" -var SHAPE "$4" -var out "$3" \
-      -var FROM "${5:-1}" -var HALF "${HALF:-0}" -log none > "$3.$2.${5:-x}.out" 2>&1
+      -var FROM "${5:-1}" -var HALF "${HALF:-0}" -var SPLITX "${SPLITX:-0}" -log none > "$3.$2.${5:-x}.out" 2>&1
 }
 differ() { /usr/bin/python3 "$here/compare.py" "$1" "$2"; }  # prints dx dv domega, or "atoms differ"
 for shape in sphere polyhedron; do
@@ -55,6 +55,21 @@ for shape in sphere polyhedron; do
   read -r dx dv dw <<< "$(differ "$out.final" "$out.from1.final" 2>/dev/null)"
   check "$(/usr/bin/python3 -c "print(int($dx <= 1e-12 and $dv <= 1e-12 and $dw <= 1e-9))" 2>/dev/null || echo 0)" \
     "$out: restarted run ends where the uninterrupted one does (max |dx| ${dx:-?} m, |dv| ${dv:-?} m/s, |domega| ${dw:-?} 1/s)"
+done
+# Written on 1 rank, continued on 2 split across x. On one rank a contact between two local
+# atoms keeps one record (the lower tag's); the file must still give each atom of a pair its
+# record, or the atoms of pairs that the new ranks split lose their tangential history (the
+# spheres then end ~1e-6 m elsewhere: seen with the partner records left out). The canonical
+# pair order makes 1 and 2 ranks compute the same bits, so the run ends exactly where the
+# uninterrupted 1-rank run does.
+for shape in sphere polyhedron; do
+  out="${shape}_np1"
+  SPLITX=1 run 2 in.second "$out" "$shape" 1 || { tail "$out".in.second.1.out; echo "FAIL $out: restart on 2 ranks did not run"; exit 1; }
+  grep -q "2 by 1 by 1 MPI processor grid" "$out.in.second.1.out"
+  check $(( $? == 0 )) "$out on 2 ranks: the ranks split across x (2 by 1 by 1)"
+  read -r dx dv dw <<< "$(differ "$out.final" "$out.from1.final" 2>/dev/null)"
+  check "$(/usr/bin/python3 -c "print(int($dx <= 1e-12 and $dv <= 1e-12 and $dw <= 1e-9))" 2>/dev/null || echo 0)" \
+    "$out: written on 1 rank, continued on 2, ends where the uninterrupted 1-rank run does (max |dx| ${dx:-?} m, |dv| ${dv:-?} m/s, |domega| ${dw:-?} 1/s)"
 done
 # the shape list of the continuing run differs from the restart file's
 sed 's/aspectratio 1.5/aspectratio 1.2/' "$here/polyhedron.styles" > other.styles
