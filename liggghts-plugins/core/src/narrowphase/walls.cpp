@@ -89,31 +89,40 @@ ContactResult cylinderContact(const Body& particle, const CylinderWall& wall,
   const Mat3 R = rotationOf(particle);
   const double scale = particle.shape->boundingRadius();
   const double tolerance = tolerances.touching * scale;
-  const std::vector<Vec3> x = worldVertices(particle, R);
   const Eigen::Vector2d axis(wall.centreX, wall.centreY);
   auto radial = [&](const Vec3& p) { return Eigen::Vector2d(p.x() - axis.x(), p.y() - axis.y()); };
-  // Phase 1: radial depth of every vertex
-  std::vector<double> depth(x.size());
+  // Phase 1, in one pass over the vertices (nothing stored): the deepest vertex by radial
+  // depth, and the depth-weighted sum of those deeper than -tolerance (weights depth + tol)
+  const int nv = static_cast<int>(particle.shape->vertices().size());
   int deepest = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    depth[k] = radial(x[k]).norm() - wall.radius;
-    if (depth[k] > depth[deepest]) deepest = static_cast<int>(k);
+  double deepestDepth = 0.0;
+  Vec3 deepestX = Vec3::Zero(), weighted = Vec3::Zero();
+  double weight = 0.0;
+  for (int k = 0; k < nv; ++k) {
+    const Vec3 x = vertexWorld(particle, R, k);
+    const double depth = radial(x).norm() - wall.radius;
+    if (k == 0 || depth > deepestDepth) deepest = k, deepestDepth = depth, deepestX = x;
+    if (depth >= -tolerance) {
+      const double w = depth + tolerance;
+      weighted += w * x;
+      weight += w;
+    }
   }
-  r.overlap = depth[deepest];
+  r.overlap = deepestDepth;
   r.status = statusOf(r.overlap, tolerance);
   // Phase 2: weighted point, inward radial normal through it
-  const Vec3 c = r.status == ContactStatus::Separated
-                     ? x[deepest]
-                     : weightedPenetratingMean(x, depth, tolerance);
+  const Vec3 c = r.status == ContactStatus::Separated ? deepestX
+                 : weight > 0.0                         ? Vec3(weighted / weight)
+                                                        : weighted;
   Eigen::Vector2d q = radial(c);
-  if (!(q.norm() > 0.0)) q = radial(x[deepest]);
+  if (!(q.norm() > 0.0)) q = radial(deepestX);
   if (!(q.norm() > 0.0)) q = Eigen::Vector2d(1.0, 0.0);
   const Eigen::Vector2d e = q.normalized();
   r.normal = Vec3(-e.x(), -e.y(), 0.0);
-  const Eigen::Vector2d rd = radial(x[deepest]).normalized();
-  r.witnessI = x[deepest];
+  const Eigen::Vector2d rd = radial(deepestX).normalized();
+  r.witnessI = deepestX;
   r.witnessJ =
-      Vec3(axis.x() + wall.radius * rd.x(), axis.y() + wall.radius * rd.y(), x[deepest].z());
+      Vec3(axis.x() + wall.radius * rd.x(), axis.y() + wall.radius * rd.y(), deepestX.z());
   const double rc = wall.radius + 0.5 * r.overlap;
   r.contactPoint = Vec3(axis.x() + rc * e.x(), axis.y() + rc * e.y(), c.z());
   if (r.status == ContactStatus::Separated) return r;
