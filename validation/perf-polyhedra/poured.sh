@@ -11,9 +11,11 @@
 #   ar0.5, ar1, ar2  25-corner polyhedra AR 0.5 / 1.0 / 2.0, `polyhedron/hertz/mindlin detection
 #           fast` + `wall/polyhedron` + `nve/polyhedron`, each poured and settled in the same box
 #           with the same grading and seeds
-# --memory: also the memory row (in.poured_memory): NX x NX x NZ = 50 000 grains of the same
-#   grading and materials on a loose lattice collapsed under 100 g for MEM_NSTEP steps, stock
-#   spheres, hertz/mindlin spheres and AR 1.0 polyhedra: peak resident set per grain beyond a sphere.
+# --memory: also the memory row (in.poured_memory): NX x NX x NZ = 71 x 71 x 10 = 50 410 grains
+#   of the same grading and materials on a loose lattice collapsed under 100 g for MEM_NSTEP
+#   steps (ten layers: about the depth of the 2000-grain poured bed, and collapsed within the
+#   run), stock spheres, hertz/mindlin spheres and AR 1.0 polyhedra: peak resident set per grain
+#   beyond a sphere.
 # --memory-only: the memory row alone (keeps the committed poured.{md,csv}).
 # --quick: a smoke test (~1 min): 400 grains, short settling and timing; writes
 #   results/poured_quick*.{md,csv,txt} (the committed full results are kept); with --memory
@@ -34,7 +36,7 @@
 #   POURED_NP (2000), POURED_W (box side, m; default from NP: twice the bed volume at a solid
 #   fraction 0.6 as a cube), POURED_FILL (bounding-sphere volume fraction of the pouring region,
 #   0.25), POURED_TSETTLE (settling time after the fall, 0.02 s), POURED_NWARM (1000),
-#   POURED_NSTEP (5000), MEM_NX (50), MEM_NZ (20), MEM_NSTEP (2500), MEM_SCENES ("stock sphere ar1")
+#   POURED_NSTEP (5000), MEM_NX (71), MEM_NZ (10), MEM_NSTEP (4000), MEM_SCENES ("stock sphere ar1")
 # Writes results/poured.{md,csv}, results/poured_stamp.txt, with --memory
 # results/poured_memory.csv (and its table in poured.md); the scratch keeps every screen,
 # /usr/bin/time report, snapshot, contact list and restart.
@@ -59,7 +61,7 @@ if [ $QUICK = 1 ]; then
   MEM_NX=${MEM_NX:-8}; MEM_NZ=${MEM_NZ:-8}; MEM_NSTEP=${MEM_NSTEP:-300}; TAG=poured_quick
 else
   NP=${POURED_NP:-2000}; TSETTLE=${POURED_TSETTLE:-0.02}; NWARM=${POURED_NWARM:-1000}; NSTEP=${POURED_NSTEP:-5000}
-  MEM_NX=${MEM_NX:-50}; MEM_NZ=${MEM_NZ:-20}; MEM_NSTEP=${MEM_NSTEP:-2500}; TAG=poured
+  MEM_NX=${MEM_NX:-71}; MEM_NZ=${MEM_NZ:-10}; MEM_NSTEP=${MEM_NSTEP:-4000}; TAG=poured
 fi
 FILL=${POURED_FILL:-0.25}
 SCENES="${POURED_SCENES:-stock sphere ar0.5 ar1 ar2}"
