@@ -17,7 +17,8 @@
 #   run), stock spheres, hertz/mindlin spheres and AR 1.0 polyhedra: peak resident set per grain
 #   beyond a sphere.
 # --memory-only: the memory row alone (keeps the committed poured.{md,csv}).
-# --quick: a smoke test (~1 min): 400 grains, short settling and timing; writes
+# --quick: a smoke test (about 45 s of CPU: under a minute idle, 2.5 min at load 7): 400 grains,
+#   short settling and timing; writes
 #   results/poured_quick*.{md,csv,txt} (the committed full results are kept); with --memory
 #   the memory row at 8 x 8 x 8 grains.
 # --strict: exit 1 if a target of issue 17 is missed (AR 1.0 <= 8x and AR 2.0 <= 12x stock
