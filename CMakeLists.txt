@@ -27,5 +27,7 @@ endif()
 if(IDEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# Benchmark programs (not tests): narrowphase_vs_libs, built when libccd is found.
+add_subdirectory(validation/perf-polyhedra)
 
 install(DIRECTORY cases/ DESTINATION share/idem/cases USE_SOURCE_PERMISSIONS)
