@@ -298,7 +298,11 @@ int main(int argc, char** argv) {
   for (int a = 0; a < 2; ++a)
     for (int s = 0; s < nShapes; ++s) {
       Shape sh{idem::shape::randomSpheroidPolyhedron(25, ars[a], 1000 + s)
-                   .scaledToEquivalentDiameter(1.0)};
+                   .scaledToEquivalentDiameter(1.0)
+#ifdef IDEM_WITH_FCL
+               , nullptr
+#endif
+      };
 #ifdef IDEM_WITH_FCL
       auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
       for (const auto& v : sh.poly.vertices()) verts->push_back(v);
