@@ -61,10 +61,11 @@ file(GLOB_RECURSE IDEM_COUPLING_MODEL_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/couplingModels/*.C)
 add_library(idemCouplingModels SHARED ${IDEM_COUPLING_MODEL_SOURCES})
 idem_foam_target(idemCouplingModels)
-# The iDEM model includes the exchange library's C++17 headers (std::optional); v1912's
-# headers compile as C++17 too (PLATFORM.md).
+# The models include the exchange library's and the core's C++17 headers (std::optional,
+# Eigen); v1912's headers compile as C++17 too (PLATFORM.md). The physics of the drag laws,
+# the fluid forces, the projected area and the shapes file is the core's (idem_core).
 set_target_properties(idemCouplingModels PROPERTIES CXX_STANDARD 17)
-target_link_libraries(idemCouplingModels PRIVATE idem_exchange)
+target_link_libraries(idemCouplingModels PRIVATE idem_exchange idem_core)
 # Every folder holding a model header (models and their sub-models, one folder each)
 file(GLOB_RECURSE _idem_cm_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/couplingModels/*.H)
 set(_idem_cm_dirs "")

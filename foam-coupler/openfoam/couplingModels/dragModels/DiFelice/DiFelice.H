@@ -49,13 +49,8 @@ public:
 
     virtual ~DiFelice() = default;
 
-    //- The law itself (also used by the blends)
-    static scalar law(const scalar Re, const scalar n);
-
-    virtual scalar CdRe(const scalar Re, const scalar n) const
-    {
-        return law(Re, n);
-    }
+    //- C_D Re: ::idem::fluid::diFeliceCdRe (liggghts-plugins/core, idem/fluid/drag.h)
+    virtual scalar CdRe(const scalar Re, const scalar n) const;
 };
 
 } // End namespace dragModels

@@ -2,6 +2,9 @@
     iDEM - polyhedral particles for LIGGGHTS 3.8 coupled to OpenFOAM v1912
 \*---------------------------------------------------------------------------*/
 
+// The core first: plain C++17 + Eigen, no OpenFOAM macro may touch it
+#include "idem/fluid/drag.h"
+
 #include "Ergun.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -18,10 +21,7 @@ namespace dragModels
 }
 
 
-Foam::scalar Foam::idem::dragModels::Ergun::law(const scalar Re, const scalar n)
+Foam::scalar Foam::idem::dragModels::Ergun::CdRe(const scalar Re, const scalar n) const
 {
-    // C_D Re = 4/3 (150 (1-n)/n + 1.75 Re)    (Gidaspow 1994, dense branch)
-    constexpr scalar viscous = 150.0;
-    constexpr scalar inertial = 1.75;
-    return (4.0/3.0)*(viscous*(1 - n)/n + inertial*Re);
+    return ::idem::fluid::ergunCdRe(Re, n);
 }

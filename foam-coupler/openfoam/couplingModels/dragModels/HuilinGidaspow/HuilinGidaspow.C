@@ -2,11 +2,12 @@
     iDEM - polyhedral particles for LIGGGHTS 3.8 coupled to OpenFOAM v1912
 \*---------------------------------------------------------------------------*/
 
+// The core first: plain C++17 + Eigen, no OpenFOAM macro may touch it
+#include "idem/fluid/drag.h"
+
 #include "HuilinGidaspow.H"
 #include "addToRunTimeSelectionTable.H"
-#include "Ergun.H"
-#include "WenYu.H"
-#include "mathematicalConstants.H"
+
 namespace Foam
 {
 namespace idem
@@ -20,10 +21,7 @@ namespace dragModels
 }
 
 
-Foam::scalar Foam::idem::dragModels::HuilinGidaspow::law(const scalar Re, const scalar n)
+Foam::scalar Foam::idem::dragModels::HuilinGidaspow::CdRe(const scalar Re, const scalar n) const
 {
-    // eq. 19: psi = 0.5 + arctan(262.5 (0.8 - alpha_f))/pi
-    const scalar psi = 0.5 + Foam::atan(150.0*1.75*(0.8 - n))/constant::mathematical::pi;
-    // eq. 18
-    return psi*Ergun::law(Re, n) + (1 - psi)*WenYu::law(Re, n);
+    return ::idem::fluid::huilinGidaspowCdRe(Re, n);
 }

@@ -33,9 +33,15 @@ Usage
         }
     \endverbatim
 
-    How to add a law: copy dragModels/WenYu to dragModels/<name>, rename the
-    class, keep TypeName("<name>") and addToRunTimeSelectionTable, implement
-    CdRe(Re, n); re-run cmake.
+    Each law is a function of the framework-free core (idem/fluid/drag.h in
+    liggghts-plugins/core, unit-tested in tests/unit/core/fluid); the models
+    here only select it by name.
+
+    How to add a law: write its C_D Re as a function in idem/fluid/drag.h and
+    src/fluid/drag.cpp with a unit test; copy dragModels/WenYu to
+    dragModels/<name>, rename the class, keep TypeName("<name>") and
+    addToRunTimeSelectionTable, let CdRe(Re, n) call the core function; re-run
+    cmake.
 
 SourceFiles
     dragModel.C
