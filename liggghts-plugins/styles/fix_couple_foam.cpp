@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iomanip>
 #include <string>
+#include <vector>
 
 #include <sys/resource.h>
 
@@ -18,6 +18,7 @@
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
 #include "idem/exchange/shared_memory_channel.h"
+#include "idem/shape/shapes_file.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -180,23 +181,13 @@ void FixCoupleFoam::writeShapes() {
     const std::string msg = "fix couple/foam: cannot write 'shapes " + shapesFile_ + "'";
     error->one(FLERR, msg.c_str());
   }
-  // Face area vectors n_f A_f of each unit template (equivalent diameter 1, body frame): what
-  // the CFD side needs for A'(d) = 1/2 sum |a_f . d| (eq. 17).
-  out << "iDEM-shapes 1\ntemplates " << shapes_->templateCount() << "\n"
-      << std::setprecision(17);
-  for (int t = 0; t < shapes_->templateCount(); ++t) {
-    const auto& shape = shapes_->unitShape(t);
-    std::string name = shapes_->templateName(t);
-    for (char& c : name)
-      if (c == ' ' || c == '\t') c = '_';
-    out << "template " << t << " " << (name.empty() ? "unnamed" : name) << " "
-        << shape.faceAreas().size() << "\n";
-    for (std::size_t f = 0; f < shape.faceAreas().size(); ++f) {
-      const auto& n = shape.faceNormals()[f];
-      const double a = shape.faceAreas()[f];
-      out << n.x() * a << " " << n.y() * a << " " << n.z() * a << "\n";
-    }
-  }
+  // The unit templates (equivalent diameter 1, body frame): what the CFD side needs for
+  // A'(d) = 1/2 sum |a_f . d| (eq. 17).
+  std::vector<idem::shape::ShapeTemplateFaces> templates;
+  for (int t = 0; t < shapes_->templateCount(); ++t)
+    templates.push_back(
+        {shapes_->templateName(t), idem::shape::faceAreaVectors(shapes_->unitShape(t))});
+  idem::shape::writeShapesFile(out, templates);
 }
 
 namespace {

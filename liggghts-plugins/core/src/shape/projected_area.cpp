@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "idem/shape/polygon2d.h"
+#include "idem/shape/shapes_file.h"
 
 namespace idem::shape {
 
@@ -14,6 +15,15 @@ Vec3 unitOrThrow(const Vec3& d, const char* where) {
   if (!(n > 0.0) || !std::isfinite(n))
     throw std::invalid_argument(std::string(where) + ": direction must be finite and non-zero");
   return d / n;
+}
+
+// Component by component, in the order of the coupled runs' reference results (an Eigen
+// expression may sum in another order).
+double dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return Vec3(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
+              a.x() * b.y() - a.y() * b.x());
 }
 
 }  // namespace
@@ -27,19 +37,42 @@ void planeBasis(const Vec3& d, Vec3& u, Vec3& v) {
   v = d.cross(u);
 }
 
+double projectedArea(const std::vector<Vec3>& faceAreaVectors, const Vec3& unitBodyDirection) {
+  double sum = 0.0;
+  for (const Vec3& a : faceAreaVectors) sum += std::abs(dot(a, unitBodyDirection));
+  return 0.5 * sum;
+}
+
+Vec3 worldToBody(const Eigen::Quaterniond& orientation, const Vec3& worldVector) {
+  const Vec3 u = -orientation.vec();  // the conjugate's vector part
+  const Vec3 t = 2.0 * cross(u, worldVector);
+  const Vec3 wt = orientation.w() * t;
+  const Vec3 ut = cross(u, t);
+  return Vec3(worldVector.x() + wt.x() + ut.x(), worldVector.y() + wt.y() + ut.y(),
+              worldVector.z() + wt.z() + ut.z());
+}
+
+double projectedArea(const std::vector<Vec3>& faceAreaVectors,
+                     const Eigen::Quaterniond& orientation, const Vec3& unitWorldDirection) {
+  return projectedArea(faceAreaVectors, worldToBody(orientation, unitWorldDirection));
+}
+
+double meanProjectedArea(const std::vector<Vec3>& faceAreaVectors) {
+  double surface = 0.0;
+  for (const Vec3& a : faceAreaVectors) surface += std::sqrt(dot(a, a));
+  return 0.25 * surface;
+}
+
 double projectedArea(const ConvexPolyhedron& polyhedron, const Mat3& orientation,
                      const Vec3& worldDirection) {
   const Vec3 d = orientation.transpose() * unitOrThrow(worldDirection, "projectedArea");
-  double sum = 0.0;
-  const auto& normals = polyhedron.faceNormals();
-  const auto& areas = polyhedron.faceAreas();
-  for (std::size_t f = 0; f < normals.size(); ++f) sum += std::abs(normals[f].dot(d)) * areas[f];
-  return 0.5 * sum;
+  return projectedArea(faceAreaVectors(polyhedron), d);
 }
 
 double projectedArea(const ConvexPolyhedron& polyhedron, const Eigen::Quaterniond& orientation,
                      const Vec3& worldDirection) {
-  return projectedArea(polyhedron, orientation.normalized().toRotationMatrix(), worldDirection);
+  return projectedArea(faceAreaVectors(polyhedron), orientation.normalized(),
+                       unitOrThrow(worldDirection, "projectedArea"));
 }
 
 double projectedAreaOfHull(const ConvexPolyhedron& polyhedron, const Mat3& orientation,

@@ -6,6 +6,7 @@
 
 #include "idem/shape/generators.h"
 #include "idem/shape/projected_area.h"
+#include "idem/shape/shapes_file.h"
 
 namespace idem::shape {
 namespace {
@@ -95,6 +96,26 @@ TEST(ProjectedArea, MeanShadowIsAQuarterOfTheSurface) {
     for (const Vec3& d : dirs) mean += projectedAreaOfHull(p, Mat3::Identity(), d);
     mean /= static_cast<double>(dirs.size());
     EXPECT_NEAR(mean, p.surfaceArea() / 4.0, 1e-3 * p.surfaceArea() / 4.0);
+  }
+}
+
+TEST(ProjectedArea, TheCouplingsFormIsThePolyhedronsUnderRandomRotations) {
+  // face area vectors + quaternion (what idemFoam has) against the polyhedron + rotation
+  // matrix; the quaternion's conjugate rotation against Eigen's.
+  std::mt19937_64 rng(44);
+  for (int shape = 0; shape < 5; ++shape) {
+    const ConvexPolyhedron p = randomSpheroidPolyhedron(25, 0.6 + 0.3 * shape, 200 + shape);
+    const std::vector<Vec3> a = faceAreaVectors(p);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::Quaterniond q = randomQuaternion(rng);
+      const Vec3 d =
+          Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)).normalized();
+      EXPECT_TRUE(worldToBody(q, d).isApprox(q.conjugate() * d, 1e-14));
+      const double hull = projectedAreaOfHull(p, q.toRotationMatrix(), d);
+      EXPECT_NEAR(projectedArea(a, q, d), hull, 1e-12 * hull);
+      EXPECT_NEAR(projectedArea(a, q, d), projectedArea(p, q.toRotationMatrix(), d), 1e-14 * hull);
+    }
+    EXPECT_NEAR(meanProjectedArea(a), p.surfaceArea() / 4, 1e-14 * p.surfaceArea());
   }
 }
 
