@@ -17,7 +17,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
-#include "idem/exchange/shared_memory_channel.h"
+#include "idem/exchange/transport.h"
 #include "idem/shape/shapes_file.h"
 #include "memory.h"
 #include "modify.h"
@@ -34,7 +34,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 bool isKeyword(const char* word) {
   static const char* const keys[] = {"segment", "every",  "fields", "implicit",
-                                     "timeout", "attach", "shapes"};
+                                     "timeout", "attach", "shapes", "transport"};
   for (const char* k : keys)
     if (std::strcmp(word, k) == 0) return true;
   return false;
@@ -69,8 +69,8 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     const char* key = arg[iarg];
     if (!isKeyword(key))
       fail(std::string("unknown keyword '") + key +
-           "'; valid: segment NAME, every N, fields F ..., implicit yes|no, timeout S, "
-           "attach S, shapes FILE");
+           "'; valid: segment NAME, transport T, every N, fields F ..., implicit yes|no, "
+           "timeout S, attach S, shapes FILE");
     if (std::strcmp(key, "fields") == 0) {
       ++iarg;
       fieldsGiven_ = true;
@@ -96,11 +96,8 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     const char* value = arg[iarg + 1];
     if (std::strcmp(key, "segment") == 0) {
       segment_ = value;
-      if (segment_.size() < 2 || segment_[0] != '/' ||
-          segment_.find('/', 1) != std::string::npos || segment_.size() > 250)
-        fail("'segment " + segment_ +
-             "' is not a POSIX shared-memory name: one leading '/', no other '/', at most 250 "
-             "characters (idem-run passes the right one as ${segment})");
+    } else if (std::strcmp(key, "transport") == 0) {
+      transportName_ = value;
     } else if (std::strcmp(key, "every") == 0) {
       every_ = static_cast<int>(number(key, value, true));
     } else if (std::strcmp(key, "implicit") == 0) {
@@ -119,9 +116,18 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     }
     iarg += 2;
   }
+  try {
+    transport_ = ex::makeTransport(transportName_);
+  } catch (const ex::ExchangeError& e) {
+    fail("'transport " + transportName_ + "': " + e.what());
+  }
   if (segment_.empty())
     fail("keyword 'segment NAME' is required (the CFD side's segment, e.g. "
          "'segment ${segment}' with idem-run, or 'idem-segment name CFD_CASE')");
+  const std::string problem = transport_->addressProblem(segment_);
+  if (!problem.empty())
+    fail("'segment': " + problem + " for transport " + transport_->keyword() +
+         " (idem-run passes the right one as ${segment})");
   if (atom->tag_enable == 0) fail("atoms need IDs (atom_modify id yes)");
 
   vector_flag = 1;
@@ -259,17 +265,14 @@ void FixCoupleFoam::exchange() {
           std::chrono::milliseconds(static_cast<long>(1000 * attachTimeout_));
       const ex::Participant who{ex::Side::Dem, comm->me, comm->nprocs};
       if (comm->me == 0) {
-        channel_ = ex::SharedMemoryChannel::create(segment_, who, fields_,
-                                                   std::max(maxTag, 1), options);
+        channel_ = transport_->create(segment_, who, fields_, std::max(maxTag, 1), options);
+        const std::string note = channel_->attachNote();
         if (screen)
-          std::fprintf(screen, "%s: created segment %s carrying %s%s\n", kStyle,
-                       segment_.c_str(), fields_.toString().c_str(),
-                       channel_->replacedStaleSegment().empty()
-                           ? ""
-                           : (" (replaced " + channel_->replacedStaleSegment() + ")").c_str());
+          std::fprintf(screen, "%s: created segment %s carrying %s%s\n", kStyle, segment_.c_str(),
+                       fields_.toString().c_str(), note.empty() ? "" : (" (" + note + ")").c_str());
       }
       MPI_Barrier(world);
-      if (comm->me != 0) channel_ = ex::SharedMemoryChannel::open(segment_, who, fields_, options);
+      if (comm->me != 0) channel_ = transport_->open(segment_, who, fields_, options);
     }
 
     channel_->beginWrite(stamp, maxTag);

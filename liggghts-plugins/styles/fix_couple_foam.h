@@ -12,7 +12,8 @@
 #include "idem/exchange/fields.h"
 
 namespace idem::exchange {
-class SharedMemoryChannel;
+class ExchangeChannel;
+class Transport;
 }
 
 namespace LAMMPS_NS {
@@ -20,7 +21,8 @@ namespace LAMMPS_NS {
 class FixPolyhedronShapes;
 
 /// fix couple/foam: the DEM side of the CFD-iDEM coupling (seed paper sect. 2.4) with idemFoam's
-/// iDEM coupling model, through the shared-memory exchange (foam-coupler/exchange).
+/// iDEM coupling model, through the exchange (foam-coupler/exchange) of the transport chosen by
+/// `transport` (only through the ExchangeChannel and Transport interfaces).
 ///
 /// Every `every` DEM steps (one CFD step) each rank writes its own atoms of the group into the
 /// segment, indexed by atom tag (no gather), and waits (bounded) for the fluid forces. On every
@@ -47,6 +49,8 @@ class FixCoupleFoam : public Fix {
   [[noreturn]] void stop(const std::string& why);
 
   std::string segment_;
+  std::string transportName_ = "shm";
+  std::unique_ptr<idem::exchange::Transport> transport_;
   int every_ = 1;
   bool implicit_ = false;
   bool fieldsGiven_ = false;
@@ -56,7 +60,7 @@ class FixCoupleFoam : public Fix {
   std::string shapesFile_;
   FixPolyhedronShapes* shapes_ = nullptr;
 
-  std::unique_ptr<idem::exchange::SharedMemoryChannel> channel_;
+  std::unique_ptr<idem::exchange::ExchangeChannel> channel_;
   bool coupled_ = true;       // false once the CFD side finished
   bigint firstStep_ = -1;     // DEM step of the first exchange
   bigint lastExchange_ = -1;  // DEM step of the latest exchange

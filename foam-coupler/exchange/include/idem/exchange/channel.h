@@ -12,9 +12,11 @@
 // A side is "done" with an exchange when all of its ranks called endWrite(). The peer's
 // failure, death, stall or rejection of the layout ends any wait with a PeerFailure.
 // The shared-memory segment (SharedMemoryChannel) is one transport; an MPI one-sided
-// transport implements the same interface, so the models never change.
+// transport implements the same interface, so the models never change. The models obtain a
+// channel from the Transport of their `transport` keyword (transport.h).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -55,6 +57,22 @@ struct Participant {
   Side side = Side::Dem;
   int rank = 0;   ///< rank of this process within its side (MPI rank of its world)
   int ranks = 1;  ///< number of ranks of its side
+};
+
+/// Timeouts of the handshake and of every wait.
+struct ChannelOptions {
+  /// A peer whose heartbeat is older than this is reported as stalled.
+  std::chrono::milliseconds stallTimeout{5000};
+  /// How long open() waits for the segment to appear, and how long a side waits for the
+  /// peer's ranks to attach before reporting that the peer never came.
+  std::chrono::milliseconds attachTimeout{60000};
+  /// Longest sleep of a wait between two checks of the peer's liveness.
+  std::chrono::milliseconds pollInterval{5};
+  /// How long a wait first spins on the shared word (no system call, no liveness check)
+  /// before it checks the peer and sleeps. A hand-over that completes within it costs a
+  /// cache-line transfer instead of a futex wake-up and a /proc read; 0 sleeps at once
+  /// (for an oversubscribed machine, where a spinning waiter takes the peer's core).
+  std::chrono::microseconds spin{50};
 };
 
 /// Any failure of the exchange.
@@ -99,7 +117,8 @@ struct RawArray {
   std::uint32_t elementBytes = 0;
 };
 
-/// The exchange as the coupling models see it. Implementations: SharedMemoryChannel.
+/// The exchange as the coupling models see it. Implementations: SharedMemoryChannel, made
+/// by the "shm" Transport (transport.h).
 class ExchangeChannel {
  public:
   virtual ~ExchangeChannel() = default;
@@ -135,6 +154,9 @@ class ExchangeChannel {
   virtual RawArray rawArray(Field field) = 0;
   /// Exchange number that marks a tag present in the current exchange.
   virtual std::uint32_t presenceStamp() const = 0;
+  /// What attaching found that is worth telling (e.g. a stale rendezvous of an earlier run
+  /// replaced), or empty.
+  virtual std::string attachNote() const { return std::string(); }
 
   /// Typed zero-copy view of `F`, indexed by atom tag.
   template <Field F>

@@ -31,7 +31,6 @@
 #pragma once
 
 #include <atomic>
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -42,22 +41,6 @@
 #include "idem/exchange/channel.h"
 
 namespace idem::exchange {
-
-/// Timeouts of the handshake and of every wait.
-struct ChannelOptions {
-  /// A peer whose heartbeat is older than this is reported as stalled.
-  std::chrono::milliseconds stallTimeout{5000};
-  /// How long open() waits for the segment to appear, and how long a side waits for the
-  /// peer's ranks to attach before reporting that the peer never came.
-  std::chrono::milliseconds attachTimeout{60000};
-  /// Longest sleep of a wait between two checks of the peer's liveness.
-  std::chrono::milliseconds pollInterval{5};
-  /// How long a wait first spins on the shared word (no system call, no liveness check)
-  /// before it checks the peer and sleeps. A hand-over that completes within it costs a
-  /// cache-line transfer instead of a futex wake-up and a /proc read; 0 sleeps at once
-  /// (for an oversubscribed machine, where a spinning waiter takes the peer's core).
-  std::chrono::microseconds spin{50};
-};
 
 namespace detail {
 struct SegmentHeader;
@@ -102,6 +85,9 @@ class SharedMemoryChannel final : public ExchangeChannel {
   std::size_t mappedBytes() const { return mappedBytes_; }
   /// Non-empty if create() replaced a stale segment: what was replaced and why.
   const std::string& replacedStaleSegment() const { return replaced_; }
+  std::string attachNote() const override {
+    return replaced_.empty() ? std::string() : "replaced " + replaced_;
+  }
 
  private:
   SharedMemoryChannel(std::string name, Participant who, FieldSet fields, ChannelOptions options,

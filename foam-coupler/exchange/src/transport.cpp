@@ -1,0 +1,59 @@
+#include "idem/exchange/transport.h"
+
+#include "idem/exchange/shared_memory_channel.h"
+
+namespace idem::exchange {
+
+namespace {
+
+// One machine: a named POSIX shared-memory segment (shared_memory_channel.h).
+class SharedMemoryTransport final : public Transport {
+ public:
+  const char* keyword() const override { return "shm"; }
+
+  std::string addressForm() const override {
+    return "a POSIX shared-memory name: one leading '/', no other '/', at most 250 characters";
+  }
+
+  std::string defaultAddress(std::string_view casePath) const override {
+    return segmentNameFor(casePath);
+  }
+
+  std::string addressProblem(const std::string& address) const override {
+    const bool ok = address.size() >= 2 && address[0] == '/' &&
+                    address.find('/', 1) == std::string::npos && address.size() <= 250;
+    return ok ? std::string() : "'" + address + "' is not " + addressForm();
+  }
+
+  std::unique_ptr<ExchangeChannel> create(const std::string& address, Participant who,
+                                          FieldSet fields, AtomTag capacity,
+                                          const ChannelOptions& options) const override {
+    return SharedMemoryChannel::create(address, who, fields, capacity, options);
+  }
+
+  std::unique_ptr<ExchangeChannel> open(const std::string& address, Participant who,
+                                        FieldSet fields,
+                                        const ChannelOptions& options) const override {
+    return SharedMemoryChannel::open(address, who, fields, options);
+  }
+
+  std::optional<FieldSet> offeredFields(const std::string& address) const override {
+    return exchange::offeredFields(address);
+  }
+
+  bool reject(const std::string& address, Participant who,
+              const std::string& reason) const override {
+    return rejectSegment(address, who, reason);
+  }
+};
+
+}  // namespace
+
+std::string transportKeywords() { return "shm"; }
+
+std::unique_ptr<Transport> makeTransport(const std::string& keyword) {
+  if (keyword == "shm") return std::make_unique<SharedMemoryTransport>();
+  throw ExchangeError("unknown transport '" + keyword + "'; accepted: " + transportKeywords());
+}
+
+}  // namespace idem::exchange
