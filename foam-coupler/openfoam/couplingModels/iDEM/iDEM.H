@@ -6,8 +6,8 @@ Class
 
 Description
     Two-way coupling with a running LIGGGHTS process (fix couple/foam) through
-    the shared-memory exchange (foam-coupler/exchange). Once per fluid time step
-    (hook 1, before the momentum predictor) it
+    the exchange (foam-coupler/exchange, the transport chosen by 'transport').
+    Once per fluid time step (hook 1, before the momentum predictor) it
 
       1. waits for the DEM side's particles of this step (bounded wait: a dead
          or stalled DEM process stops the run with a message naming it);
@@ -42,6 +42,7 @@ Usage
         type        iDEM;
         iDEMCoeffs
         {
+            transport       shm;               // the only one so far
             segment         "/idem.mycase.1a2b3c4d";  // default: from the case path
             implicit        no;
             voidFractionModel { type divided; minimum 0.1; }
@@ -59,7 +60,8 @@ Usage
 
     \table
         Property | Description                                  | Type | Required | Default
-        segment  | exchange segment name (POSIX shm, leading /)  | string | no | segmentNameFor(case)
+        transport | exchange transport (shm: shared memory, one machine) | word | no | shm
+        segment  | exchange address (shm: POSIX name, leading /)  | string | no | derived from the case path
         implicit | semi-implicit drag (Ksl, Us) instead of fExplicit | bool | no | no
         voidFractionModel | sub-dictionary with 'type' (centre, divided) | dict | yes |
         dragModel | sub-dictionary with 'type' (Ergun, WenYu, DiFelice, HuilinGidaspow) | dict | yes |
@@ -77,26 +79,24 @@ Usage
     Reference page: docs/couplingProperties.md.
 
 SourceFiles
-    iDEM.C
+    iDEM.C, and the helpers exchangeLink, particlePlacement, particleShapes,
+    couplingReport (one file pair each, this folder)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef idem_couplingModels_iDEM_H
 #define idem_couplingModels_iDEM_H
 
-#include <memory>
-#include <string>
-#include <vector>
-
-#include "idem/exchange/fields.h"
+// The exchange and the core first: plain C++17, no OpenFOAM macro may touch them
+#include "exchangeLink.H"
+#include "particleShapes.H"
+#include "particlePlacement.H"
+#include "couplingReport.H"
 
 #include "couplingModel.H"
 #include "voidFractionModel.H"
 #include "dragModel.H"
 #include "cellLocator.H"
-#include "OFstream.H"
-
-namespace idem { namespace exchange { class SharedMemoryChannel; } }
 
 namespace Foam
 {
@@ -109,84 +109,130 @@ class iDEM
 :
     public couplingModel
 {
-    // Settings
+public:
 
-        word segment_;
-        bool implicit_;
-        bool projectedArea_;
-        bool pressureGradient_;
-        bool buoyancy_;
-        vector g_;
-        bool viscous_;
-        scalar stallTimeout_;
-        scalar attachTimeout_;
+    //- Which forces act and how the drag is coupled (iDEMCoeffs)
+    struct forceTerms
+    {
+        bool implicit;
+        bool projectedArea;
+        bool pressureGradient;
+        bool buoyancy;
+        vector g;
+        bool viscous;
+        //- Laminar kinematic viscosity nu_f [m^2/s] (transportProperties)
+        scalar nu;
+    };
 
-    // Models
+    //- The fluid at a particle: cell values weighted by its void-fraction shares
+    struct fluidAtParticle
+    {
+        vector velocity;
+        scalar voidfraction;
+        vector pressureGradient;   // of the kinematic pressure
+        vector velocityLaplacian;
+    };
 
+    //- A particle's force (eqs. 16-20) and what its reaction needs
+    struct particleForce
+    {
+        vector velocity;           // v_p
+        scalar K;                  // exchange coefficient of eq. 17
+        vector drag;               // F_D = K (u_f - v_p)
+        vector other;              // pressure gradient and the optional terms
+    };
+
+    //- The sums of a step over this processor's particles
+    struct forceSums
+    {
+        vector drag;
+        vector force;
+        label outside;             // particles outside every processor's cells
+    };
+
+private:
+
+    // Settings and models
+
+        forceTerms terms_;
         autoPtr<voidFractionModel> voidFraction_;
         autoPtr<dragModel> drag_;
 
-        //- Laminar kinematic viscosity nu_f [m^2/s] (transportProperties)
-        scalar nu_;
+    // Parts
 
-        //- Face area vectors of each shape template (unit equivalent diameter)
-        std::vector<std::vector<vector>> shapeFaces_;
-        fileName shapesFile_;
-
-    // State
-
+        exchangeLink link_;
+        particleShapes shapes_;
         cellLocator cells_;
-        std::unique_ptr<::idem::exchange::SharedMemoryChannel> channel_;
-        std::vector<label> cellHint_;
-        bool finished_;
-        label exchanges_;
-        scalar lastDemTime_;
-        label outsideWarned_;
-        //- Over-full / clamped cell counts last reported, and how many reports so far
-        label spreadReported_;
-        label clampedReported_;
-        label placementWarnings_;
-        //- Warnings of an unstable explicit drag so far
-        label explicitWarnings_;
-        autoPtr<OFstream> log_;
+        particlePlacement placement_;
+        couplingReport report_;
 
-    // Per-step particle lists (this processor's particles)
+    // This step, per particle of placement_.tags()
 
-        DynamicList<label> tags_;
-        DynamicList<scalar> volumes_;
-        DynamicList<label> first_;
-        DynamicList<cellWeight> weights_;
-
-    // A particle that has not moved since the last exchange (a frozen skeleton) keeps its
-    // cell and its shares as the void-fraction model gave them (before any spreading)
-
-        //- Per tag: the exchange that last placed it, its centre and diameter then, and
-        //  where its shares lie in placedShares_
-        struct lastPlacement
-        {
-            label exchange = -1;
-            ::idem::exchange::Vec3 position{0, 0, 0};
-            scalar diameter = 0;
-            label start = 0;
-            label count = 0;
-        };
-        std::vector<lastPlacement> placed_;
-        DynamicList<cellWeight> placedShares_;
-        DynamicList<cellWeight> nextPlacedShares_;
+        DynamicList<fluidAtParticle> fluid_;
+        DynamicList<particleForce> forces_;
+        //- Explicit drag: the exchange coefficient per cell, sum w K / V_c
+        scalarField betaExplicit_;
 
 
     // Private Member Functions
 
         //- The fields the models read and write
         ::idem::exchange::FieldSet requiredFields() const;
-        void openChannel();
-        void readShapes();
-        //- Projected area of a particle normal to the unit world direction dir
-        scalar projectedArea(label shape, const vector& qv, scalar qw,
-                             const vector& dir, scalar d) const;
-        //- Mark the exchange failed, remove the segment, stop with a message
-        [[noreturn]] void abort(const std::string& why);
+
+        //- Why the DEM side's offer does not suit the models ("" if it does)
+        std::string offerProblem(const ::idem::exchange::FieldSet& offered) const;
+
         void zeroExchangeFields();
+
+        //- The DEM side finished: the fluid run ends
+        void endRun();
+
+        // The steps of beforeFluidStep, in order
+
+            //- Cells and shares of this processor's particles, the void fraction
+            //  (eqs. 1-2); returns how many lie outside this processor's cells
+            label placeParticles
+            (
+                const ::idem::exchange::StepStamp& dem,
+                voidFractionModel::placement& placed
+            );
+
+            //- u_f, n, grad p (and lap U) at each particle
+            void fluidStateAtParticles();
+
+            //- F_D (eq. 17) and F_grad p (eq. 20) of each particle, written to
+            //  the exchange; returns the sums
+            forceSums particleForces(label outsideHere);
+
+            //- Minus the drag into the fluid, with the void-fraction shares:
+            //  Ksl and Us (implicit) or fExplicit
+            void reactionOnFluid();
+
+            //- Balances, warnings, the log line
+            void report
+            (
+                const ::idem::exchange::StepStamp& dem,
+                const voidFractionModel::placement& placed,
+                const forceSums& sums
+            );
+
+        //- The drag area of a particle: A' normal to the slip or the sphere's
+        scalar dragArea
+        (
+            label tag,
+            const vector& slip,
+            scalar magSlip,
+            scalar d,
+            const ::idem::exchange::ParticleArray<::idem::exchange::Quat>& orientation,
+            const ::idem::exchange::ParticleArray<std::int32_t>& shapeId
+        );
+
+        //- The shapes file, the first time a polyhedron is coupled
+        void readShapesIfNeeded();
+
+        //- Zero force for the particles outside every processor's cells; returns
+        //  their number
+        label zeroParticlesOutside(label outsideHere);
 
 public:
 
@@ -194,7 +240,7 @@ public:
 
     iDEM(const dictionary& dict, couplingFields& fields);
 
-    virtual ~iDEM();
+    virtual ~iDEM() = default;
 
     virtual bool exchangesMomentum() const { return true; }
 
