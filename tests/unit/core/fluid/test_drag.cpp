@@ -55,8 +55,8 @@ TEST(DragLaws, WenYuIsSchillerNaumannInClearFluid) {
   // the Newton branch joins Schiller-Naumann within 0.4 % at n Re = 1000
   const double below = wenYuCdRe(1000 * (1 - 1e-12), 1.0), above = wenYuCdRe(1000, 1.0);
   EXPECT_NEAR(below, above, 0.004 * above);
-  // n^-1.65 at any Re of the Stokes branch
-  EXPECT_NEAR(wenYuCdRe(1e-9, 0.5) / wenYuCdRe(1e-9, 1.0), std::pow(0.5, -2.65), 1e-9);
+  // Stokes regime: C_D Re = 24/n n^-1.65, i.e. n^-2.65 times the single sphere's
+  EXPECT_NEAR(wenYuCdRe(0.0, 0.5) / wenYuCdRe(0.0, 1.0), std::pow(0.5, -2.65), 1e-12);
 }
 
 TEST(DragLaws, ErgunGivesErgunsPressureDropOfAFixedBed) {
