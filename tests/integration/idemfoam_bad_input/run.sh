@@ -5,6 +5,7 @@
 #  3. Ksl given but no 'rho' in transportProperties -> names 'rho'
 #  4. voidfraction outside (0, 1]          -> "voidfraction must lie in (0, 1]"
 #  5. prescribed model with a 'to' field outside (0, 1] -> names the fields
+#  6. iDEM with an unknown transport      -> names it and the accepted ones (before any wait)
 source "$(dirname "$0")/../idemfoam_lib/common.sh"
 source "$IDEM_TEST_LIB/channel.sh"
 fail=0
@@ -50,6 +51,12 @@ scalar_field "$c/0/voidfractionTo" voidfractionTo "[0 0 0 0 0 0 0]" "uniform 0"
 cp_dict "$c/constant/couplingProperties"
 echo "type prescribed; prescribedCoeffs { weight constant 1; }" >> "$c/constant/couplingProperties"
 expect_failure bad_prescribed "voidfractionFrom and voidfractionTo must lie in (0, 1]"
+
+prepare bad_transport
+c="$SCRATCH/bad_transport"
+cp_dict "$c/constant/couplingProperties"
+echo "type iDEM; iDEMCoeffs { transport mpi; voidFractionModel { type centre; } dragModel { type HuilinGidaspow; } area sphere; }" >> "$c/constant/couplingProperties"
+expect_failure bad_transport "iDEM: 'transport mpi': unknown transport 'mpi'; accepted: shm"
 
 [ "$fail" = 0 ] || exit 1
 echo "PASS: bad inputs are refused with a clear message"

@@ -33,6 +33,9 @@ expect_error badkeyword in.badkeyword "pair hertz/mindlin: unknown keyword 'bogu
 expect_error badprimitive in.badprimitive "fix wall/hertz/mindlin: unknown wall primitive 'zsphere'; accepted: xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY"
 expect_error badvalue in.badvalue "restitutionMapping 'linear' is not accepted; use tsuji or exact"
 expect_error badmaterial in.badmaterial "pair hertz/mindlin: atom types 1 and 1: poissonsRatio must lie in (-1, 0.5)"
+if grep -q "couple/foam" clear.out; then  # built with the coupler
+  expect_error badtransport in.badtransport "fix couple/foam: 'transport mpi': unknown transport 'mpi'; accepted: shm"
+fi
 
 echo "registration: $passed passed, $failed failed"
 test $failed -eq 0
