@@ -17,6 +17,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
+#include "idem/constants.h"
 #include "idem/exchange/transport.h"
 #include "idem/shape/shapes_file.h"
 #include "memory.h"
@@ -30,7 +31,7 @@ namespace {
 
 constexpr const char* kStyle = "fix couple/foam";
 constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1)
-constexpr double kPi = 3.14159265358979323846;
+using idem::kPi;
 
 bool isKeyword(const char* word) {
   static const char* const keys[] = {"segment", "every",  "fields", "implicit",

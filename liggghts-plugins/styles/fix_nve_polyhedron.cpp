@@ -61,10 +61,10 @@ void FixNVEPolyhedron::pre_neighbor() { checkTimeStep(); }
 // Rayleigh time of the smallest grain, T_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766) (the
 // surface-wave time across a grain, as LIGGGHTS's fix check/timestep/gran), with r the
 // equivalent-sphere radius of a polyhedron (eq. 10's L/2) and rho = m / (pi/6 L^3). Above about
-// 20 % of it an explicit step is no longer stable for a small polyhedron wedged under load
-// (measured, issue 3: sphere fines in the same scene survive 37 %; plausibly because polyhedral
-// contact forces act off the centre and also drive the rotation). A warning, not an error:
-// lightly loaded scenes survive larger steps, and LIGGGHTS stops nothing for this either.
+// 20 % of it an explicit step is not stable for a small polyhedron wedged under load
+// (tests/integration/fines_time_step; sphere fines in the same scene survive 37 %, plausibly
+// because polyhedral contact forces act off the centre and also drive the rotation). A warning, not
+// an error: lightly loaded scenes survive larger steps, and LIGGGHTS stops nothing for this either.
 void FixNVEPolyhedron::checkTimeStep() {
   if (warned_ || shearModulus_.empty() || !shapes_) return;
   const int nlocal = atom->nlocal;

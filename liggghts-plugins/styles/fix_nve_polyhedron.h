@@ -31,9 +31,9 @@ class FixNVEPolyhedron : public Fix {
   void pre_neighbor() override;
   void reset_dt() override;
 
-  /// Largest stable fraction of the Rayleigh time, measured (issue 3,
-  /// tests/integration/fines_time_step): loaded polyhedral fines gain energy at 24 % and are
-  /// shot out at 30 %; 19 % is stable.
+  /// Largest stable fraction of the Rayleigh time for loaded polyhedral fines
+  /// (tests/integration/fines_time_step: they gain energy at 24 % and are shot out at 30 %;
+  /// 19 % is stable).
   static constexpr double kRayleighFraction = 0.2;
 
  private:

@@ -14,13 +14,14 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "idem/constants.h"
 #include "idem/rigid/rigid_body.h"
 #include "idem/shape/generators.h"
 #include "idem/shape/mesh_io.h"
 #include "input.h"
-#include "variable.h"
 #include "memory.h"
 #include "modify.h"
+#include "variable.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -31,7 +32,7 @@ constexpr const char* kStyle = "fix polyhedron/shapes";
 constexpr const char* kShapes =
     "random corners N aspectratio AR seed S | box A B C | regular "
     "tetrahedron|cube|octahedron|dodecahedron|icosahedron | file PATH.off|.obj|.stl | sphere";
-constexpr double kPi = 3.14159265358979323846;
+using idem::kPi;
 constexpr int kBorderValues = 6;  // template, diameter, quaternion (the first 6 columns)
 
 // splitmix64 (Steele et al. 2014): a well-mixed 64-bit hash, the same on every platform.

@@ -111,8 +111,8 @@ void PairHertzMindlin::init_style() {
   // Every run starts afresh: Neighbor::init() (each run) resets neighbor->ncalls to 0, so the
   // first build of this run can have the count the last build of the previous run had (one
   // build per run: the setup's) while the list differs (cutoffs from fixes that were removed,
-  // other atoms): without this the cached record indices of the old list were used with the
-  // new one (entries beyond entryRecords_, wrong records).
+  // other atoms): without this the cached record indices of the old list would be used with
+  // the new one (entries beyond entryRecords_, wrong records).
   cachedBuild_ = -1;
 
   // The history fix persists across runs; create it once.
@@ -217,8 +217,8 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
     for (int jj = 0; jj < jnum; ++jj, ++entry) {
       const int j0 = jlist[jj] & NEIGHMASK;
       // The records live with the atoms, not in neighbour order: ask for those of a pair a
-      // few entries ahead so that their cache misses overlap this pair's work (the load of
-      // the history was a fifth of the sphere benchmark's time).
+      // few entries ahead so that their cache misses overlap this pair's work (unhidden, the
+      // load of the history is a fifth of the sphere benchmark's time).
       if (entry + kPrefetchAhead < entryCount) {
         const EntryRecords& ahead = entryRecords_[entry + kPrefetchAhead];
         if (ahead.a >= 0) prefetchRecord(history_->values(ahead.a), historySize);

@@ -24,6 +24,12 @@ Description
          Ksl, Us (implicit yes), and writes each particle's force (and for
          implicit coupling K and the fluid velocity) back to the segment.
 
+    beforeFluidStep is these steps by name: exchangeLink::awaitDem,
+    placeParticles (1-3), fluidStateAtParticles, particleForces (4, and the
+    write-back), reactionOnFluid (5), report. The formulas are the core's
+    (liggghts-plugins/core: idem/fluid/drag.h, idem/shape/projected_area.h);
+    this class only gathers the fluid state and distributes the reaction.
+
     The fluid equation carries - n grad p (idemFoam, eq. 2), i.e. the pressure
     field already acts on the fluid fraction only: the pressure-gradient,
     buoyancy and viscous forces on the particles are the fluid's stress acting

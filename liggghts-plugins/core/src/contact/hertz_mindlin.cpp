@@ -7,11 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace idem::contact {
+#include "idem/constants.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace idem::contact {
 
 double tsujiDampingRatio(double restitution) {
   if (!(restitution > 0.0) || restitution > 1.0)

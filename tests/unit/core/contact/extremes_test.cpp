@@ -41,6 +41,7 @@
 #include <limits>
 #include <string>
 
+#include "idem/constants.h"
 #include "idem/contact/hertz_mindlin.h"
 #include "idem/contact/sphere_contact.h"
 
@@ -48,7 +49,7 @@ using namespace idem::contact;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using idem::kPi;
 constexpr double kDensity = 2500.0;
 constexpr double kPoisson = 0.3;
 constexpr double kRadius = 1e-3;  // radius of sphere A [m]; sphere B has kRadius * ratio

@@ -1,6 +1,7 @@
 // Tests of the Hertz–Mindlin–Deresiewicz law against theory: Hertz impact (Johnson 1985),
 // Mindlin's tangential stiffness, the closed form of eq. 11, Masing's rule, Coulomb's limit.
 #include "idem/contact/hertz_mindlin.h"
+#include "idem/constants.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@ using namespace idem::contact;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using idem::kPi;
 
 PairParameters glassPair(double e = 1.0, double mu = 0.3) {
   const Material glass{4.8e10, 0.2};

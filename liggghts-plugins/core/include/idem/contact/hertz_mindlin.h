@@ -78,8 +78,8 @@ inline double effectiveMass(double massI, double massJ) {
 /// x^{1/3} for x in [0, 1] (the Mindlin–Deresiewicz stiffness factor), to a few ulp of
 /// std::cbrt and several times cheaper; 0 for x <= 0. Inline: it is on every contact's path.
 inline double cubeRootOfUnitInterval(double x) {
-  // libm's cbrt (frexp/ldexp/scalbn) was a sixth of the contact cost in the sphere benchmark.
-  // On [0, 1]: a bit-level first guess (the exponent divided by 3, Kahan's constant), two
+  // Not std::cbrt: its general path (frexp/ldexp/scalbn) costs about a sixth of a sphere
+  // contact. On [0, 1]: a bit-level first guess (the exponent divided by 3, Kahan's constant), two
   // Halley steps (cubic convergence: ~5 % -> 1e-4 -> 1e-13) and one Newton step (-> rounding).
   if (!(x > 2.2250738585072014e-308)) return 0.0;  // 0, subnormals (theta = 0: the spring is exhausted)
   std::uint64_t bits;

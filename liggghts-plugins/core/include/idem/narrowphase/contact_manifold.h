@@ -19,9 +19,9 @@
 // points: the force then acts on the line through the support points, the gradient of
 // s_n = h_j(n) + h_i(-n) with respect to both poses, so that the Hertz force (eqs. 5-6) is
 // -grad of U = 2/5 K s_n^{5/2} and an elastic collision keeps its energy (unit test
-// NarrowPhaseFast.VertexAndEdgeContactsActOnTheGradientOfTheDepth). The section centroid
-// below was first used for vertex-face too: it sat up to 0.2 L off that line and one elastic
-// collision gained or lost up to 12 % of its energy (validation/stability, finding 1).
+// NarrowPhaseFast.VertexAndEdgeContactsActOnTheGradientOfTheDepth). Not the section centroid
+// below: for vertex-face it lies up to 0.2 L off that line, and one elastic collision then
+// gains or loses up to 12 % of its energy (validation/stability, finding 1).
 // Edge-face and face-face (features within `featureAngle`, where s_n has a kink and the
 // gradient jumps between corners): the body whose face normal is best aligned with the contact
 // normal gives the REFERENCE face. The other (INCIDENT) body is cut by the reference plane:
