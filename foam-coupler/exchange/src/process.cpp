@@ -1,5 +1,7 @@
 #include "process.h"
 
+#include "idem/exchange/channel.h"
+
 #include <linux/futex.h>
 #include <signal.h>
 #include <sys/syscall.h>
@@ -9,6 +11,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -85,3 +88,20 @@ void futexWakeAll(std::atomic<std::uint32_t>& word) {
 }
 
 }  // namespace idem::exchange::detail
+
+namespace idem::exchange {
+
+int launcherPeerPid() {
+  const char* text = std::getenv("IDEM_PEER_PID");
+  if (text == nullptr || *text == '\0') return 0;
+  char* end = nullptr;
+  const long pid = std::strtol(text, &end, 10);
+  return (*end == '\0' && pid > 0 && pid <= INT_MAX) ? static_cast<int>(pid) : 0;
+}
+
+bool launcherPeerExited() {
+  const int pid = launcherPeerPid();
+  return pid > 0 && !detail::isAlive({pid, 0});
+}
+
+}  // namespace idem::exchange

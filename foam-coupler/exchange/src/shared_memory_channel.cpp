@@ -229,19 +229,6 @@ SegmentStatus inspectSegment(const std::string& name) {
   return describe(name, peek);
 }
 
-int launcherPeerPid() {
-  const char* text = std::getenv("IDEM_PEER_PID");
-  if (text == nullptr || *text == '\0') return 0;
-  char* end = nullptr;
-  const long pid = std::strtol(text, &end, 10);
-  return (*end == '\0' && pid > 0 && pid <= INT_MAX) ? static_cast<int>(pid) : 0;
-}
-
-bool launcherPeerExited() {
-  const int pid = launcherPeerPid();
-  return pid > 0 && !detail::isAlive({pid, 0});
-}
-
 std::optional<FieldSet> offeredFields(const std::string& name) {
   validateName(name);
   HeaderPeek peek(name);
