@@ -277,9 +277,9 @@ void FixWallHertzMindlin::post_force(int) {
     idem::contact::Contact contact;
     if (!contactOf(i, point, normal, contact)) continue;
     double* record = history_->find(i, 0, true);
-    const auto result = idem::contact::hertzMindlin(
-        contact.kinematics, materials_.pair(type[i], materialType_),
-        TangentialHistory::fromArray(record), dt);
+    const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
+                                                  materials_.pair(type[i], materialType_), record,
+                                                  dt, !update->setupflag);
     result.history.toArray(record);
     const Vec3 force = result.normalForce + result.tangentialForce;
     const Vec3 moment = contact.leverI.cross(force);  // whole force: see pair hertz/mindlin

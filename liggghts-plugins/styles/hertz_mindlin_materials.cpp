@@ -20,33 +20,45 @@ namespace idem::liggghts {
 
 int HertzMindlinOptions::parse(LAMMPS* lmp, const char* style, int narg, char** arg, int iarg) {
   const char* key = arg[iarg];
-  const bool ours = !strcmp(key, "limitForce") || !strcmp(key, "restitutionMapping");
+  const bool ours = !strcmp(key, "limitForce") || !strcmp(key, "restitutionMapping") ||
+                    !strcmp(key, "tangential") || !strcmp(key, "tangential_damping");
   if (!ours) return 0;
   if (iarg + 1 >= narg) {
     const std::string msg = std::string(style) + ": keyword " + key + " needs a value";
     lmp->error->all(FLERR, msg.c_str());
   }
   const char* value = arg[iarg + 1];
-  if (!strcmp(key, "limitForce")) {
+  auto reject = [&](const char* accepted) {
+    const std::string msg = std::string(style) + ": " + key + " '" + value +
+                            "' is not accepted; use " + accepted;
+    lmp->error->all(FLERR, msg.c_str());
+  };
+  auto onOff = [&](bool& flag) {
     if (!strcmp(value, "on") || !strcmp(value, "yes"))
-      limitForce = true;
+      flag = true;
     else if (!strcmp(value, "off") || !strcmp(value, "no"))
-      limitForce = false;
-    else {
-      const std::string msg = std::string(style) + ": limitForce '" + value +
-                              "' is not accepted; use on or off";
-      lmp->error->all(FLERR, msg.c_str());
-    }
+      flag = false;
+    else
+      reject("on or off");
+  };
+  if (!strcmp(key, "limitForce")) {
+    onOff(limitForce);
+  } else if (!strcmp(key, "tangential_damping")) {
+    onOff(tangentialDamping);
+  } else if (!strcmp(key, "tangential")) {
+    if (!strcmp(value, "mindlin_deresiewicz"))
+      tangential = idem::contact::TangentialLaw::MindlinDeresiewicz;
+    else if (!strcmp(value, "history"))
+      tangential = idem::contact::TangentialLaw::History;
+    else
+      reject("mindlin_deresiewicz or history");
   } else {
     if (!strcmp(value, "tsuji"))
       restitutionMapping = RestitutionMapping::Tsuji;
     else if (!strcmp(value, "exact"))
       restitutionMapping = RestitutionMapping::Exact;
-    else {
-      const std::string msg = std::string(style) + ": restitutionMapping '" + value +
-                              "' is not accepted; use tsuji or exact";
-      lmp->error->all(FLERR, msg.c_str());
-    }
+    else
+      reject("tsuji or exact");
   }
   return 2;
 }
@@ -90,6 +102,7 @@ void HertzMindlinMaterials::read(LAMMPS* lmp, const char* style,
                      .first;
           p.dampingRatio = it->second;
         }
+        if (!options.tangentialDamping) p.tangentialDampingRatio = 0.0;
         table_[(i - 1) * n + (j - 1)] = p;
       } catch (const std::exception& ex) {
         const std::string msg = std::string(style) + ": atom types " + std::to_string(i) + " and " +

@@ -14,11 +14,18 @@ namespace idem::liggghts {
 struct HertzMindlinOptions {
   idem::contact::RestitutionMapping restitutionMapping = idem::contact::RestitutionMapping::Tsuji;
   bool limitForce = false;
+  /// Tangential law (keyword `tangential mindlin_deresiewicz|history`).
+  idem::contact::TangentialLaw tangential = idem::contact::TangentialLaw::MindlinDeresiewicz;
+  /// LIGGGHTS's `tangential_damping on|off` (on: the tangential dashpot of either law).
+  bool tangentialDamping = true;
 
   /// Consumes `keyword value` at arg[iarg] if it is one of ours; returns the number of
   /// arguments consumed (0 if the keyword is not one of these).
   int parse(LAMMPS_NS::LAMMPS* lmp, const char* style, int narg, char** arg, int iarg);
-  static const char* keywordList() { return "limitForce on|off, restitutionMapping tsuji|exact"; }
+  static const char* keywordList() {
+    return "tangential mindlin_deresiewicz|history, limitForce on|off, tangential_damping on|off, "
+           "restitutionMapping tsuji|exact";
+  }
 };
 
 class HertzMindlinMaterials {

@@ -295,9 +295,10 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       }
       if (!keepsGeometry) openRecords();
 
-      const TangentialHistory previous = TangentialHistory::fromArray(recordA ? recordA : recordB);
-      const auto result = idem::contact::hertzMindlin(
-          contact.kinematics, materials_.pair(type[a], type[b]), previous, dt);
+      // (no history update in the setup's force evaluation under `tangential history`, as LIGGGHTS)
+      const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
+                                                    materials_.pair(type[a], type[b]),
+                                                    recordA ? recordA : recordB, dt, !update->setupflag);
       if (recordA) result.history.toArray(recordA);
       if (recordB) result.history.toArray(recordB);
 

@@ -31,7 +31,9 @@ int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
 }
 
 const char* PairPolyhedronHertzMindlin::keywordList() const {
-  return "detection fast|exact, limitForce on|off, restitutionMapping tsuji|exact";
+  static const std::string list =
+      std::string("detection fast|exact, ") + idem::liggghts::HertzMindlinOptions::keywordList();
+  return list.c_str();
 }
 
 void PairPolyhedronHertzMindlin::initGeometry() {

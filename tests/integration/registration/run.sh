@@ -29,9 +29,10 @@ expect_error() {  # expect_error NAME SCRIPT PATTERN
   check "$1: message" grep -q "$3" "$1.out"
   grep -m1 "ERROR" "$1.out" | sed 's/^/       /'
 }
-expect_error badkeyword in.badkeyword "pair hertz/mindlin: unknown keyword 'bogus'; accepted: limitForce on|off, restitutionMapping tsuji|exact"
+expect_error badkeyword in.badkeyword "pair hertz/mindlin: unknown keyword 'bogus'; accepted: tangential mindlin_deresiewicz|history, limitForce on|off, tangential_damping on|off, restitutionMapping tsuji|exact"
 expect_error badprimitive in.badprimitive "fix wall/hertz/mindlin: unknown wall primitive 'zsphere'; accepted: xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY"
 expect_error badvalue in.badvalue "restitutionMapping 'linear' is not accepted; use tsuji or exact"
+expect_error badtangential in.badtangential "pair hertz/mindlin: tangential 'linear_spring' is not accepted; use mindlin_deresiewicz or history"
 expect_error badmaterial in.badmaterial "pair hertz/mindlin: atom types 1 and 1: poissonsRatio must lie in (-1, 0.5)"
 
 echo "registration: $passed passed, $failed failed"

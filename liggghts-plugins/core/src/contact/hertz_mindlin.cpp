@@ -100,6 +100,8 @@ PairParameters makePairParameters(const Material& i, const Material& j, double r
   p.dampingRatio = mapping == RestitutionMapping::Tsuji ? tsujiDampingRatio(restitution)
                                                         : exactDampingRatio(restitution, limitForce);
   p.tangentialDampingRatio = tsujiDampingRatio(restitution);  // eq. 13
+  p.shearModulus = 1.0 / (2.0 * (2.0 - i.poissonsRatio) * (1.0 + i.poissonsRatio) / i.youngsModulus +
+                          2.0 * (2.0 - j.poissonsRatio) * (1.0 + j.poissonsRatio) / j.youngsModulus);
   p.limitForce = limitForce;
   return p;
 }
@@ -322,6 +324,44 @@ ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
   h.springForce = q;
   h.turningAxis = axis;
   out.history = h;
+  return out;
+}
+
+ContactForce hertzHistory(const ContactKinematics& k, const PairParameters& p, const Vec3& shear,
+                          double dt, bool updateHistory) {
+  ContactForce out;
+  const Vec3& n = k.normal;
+  const double vn = k.relativeVelocity.dot(n);
+  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const double fn = hertz.total;
+  out.normalForceMagnitude = fn;
+  out.normalForce = fn * n;
+
+  const Vec3 vt = k.relativeVelocity - vn * n;
+  Vec3 s = shear;
+  if (updateHistory) {
+    s += vt * dt;
+    s -= s.dot(n) * n;  // into the tangent plane; the length is not restored (as LIGGGHTS)
+  }
+  const double sMag = s.norm();
+  const double kt = 8.0 * p.shearModulus * std::sqrt(k.equivalentRadius * k.overlap);
+  Vec3 ft = -kt * s;
+  const double elastic = kt * sMag;
+  const double friction = p.staticFriction * std::abs(fn);
+  if (elastic > friction) {  // Coulomb: the spring force capped, no dashpot
+    if (sMag != 0.0) {
+      ft *= friction / elastic;
+      if (updateHistory) s = -ft / kt;
+    } else {
+      ft = Vec3::Zero();
+    }
+    out.sliding = true;
+  } else {
+    constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // sqrt(5/6)
+    ft -= (2.0 * kSqrtFiveSixths * p.tangentialDampingRatio * std::sqrt(kt * k.effectiveMass)) * vt;
+  }
+  out.tangentialForce = ft;
+  out.history.springForce = s;
   return out;
 }
 

@@ -51,6 +51,7 @@ struct PairParameters {
   double dynamicFriction = 0.0;  ///< mu (dynamic), Coulomb limit while sliding
   double dampingRatio = 0.0;     ///< eta of eq. 7 (normal)
   double tangentialDampingRatio = 0.0;  ///< eta_tau of eq. 13
+  double shearModulus = 0.0;     ///< G* = 1/((2-nu_i)/G_i + (2-nu_j)/G_j) (LIGGGHTS's Geff; `history` law)
   bool limitForce = false;       ///< clamp the normal force at zero (no attraction at separation)
 };
 
@@ -169,5 +170,33 @@ inline double initialTangentialStiffness(double overlap, double equivalentRadius
 /// (eqs. 11-14) with Coulomb limit. Pure: the caller stores `result.history`.
 ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
                           const TangentialHistory& history, double dt);
+
+/// The tangential laws a hertz/mindlin style can use (keyword `tangential`).
+enum class TangentialLaw {
+  MindlinDeresiewicz,  ///< eqs. 11-14 with Masing's rules (hertzMindlin), the default
+  History,             ///< LIGGGHTS's `tangential history` (hertzHistory)
+};
+
+/// Hertz (the same normal force as hertzMindlin) + the incremental linear spring of
+/// LIGGGHTS's `gran model hertz tangential history`: the shear displacement s (stored in
+/// history.springForce, the rest of the record stays zero) grows by v_t dt and is projected
+/// onto the current tangent plane (its normal component removed, its length not restored);
+/// F_t = -k_t s - gamma_t v_t with k_t = 8 G* sqrt(R* s_n) and
+/// gamma_t = 2 sqrt(5/6) eta_tau sqrt(k_t m*); if k_t |s| > mu |F_n| (mu the static friction,
+/// F_n the total normal force) F_t = -mu |F_n| s/|s| (no dashpot) and s = -F_t / k_t.
+/// With updateHistory false (LIGGGHTS's setup force evaluation, `shearupdate` 0) s is neither
+/// advanced nor projected nor capped: the force is that of the stored s.
+ContactForce hertzHistory(const ContactKinematics& k, const PairParameters& p, const Vec3& shear,
+                          double dt, bool updateHistory);
+
+/// One step of the selected law from the contact's flat record (TangentialHistory::kSize
+/// doubles): the single call of the force loops. updateHistory matters to `History` only.
+inline ContactForce contactLaw(TangentialLaw law, const ContactKinematics& k,
+                               const PairParameters& p, const double* record, double dt,
+                               bool updateHistory) {
+  if (law == TangentialLaw::History)
+    return hertzHistory(k, p, Vec3(record[0], record[1], record[2]), dt, updateHistory);
+  return hertzMindlin(k, p, TangentialHistory::fromArray(record), dt);
+}
 
 }  // namespace idem::contact
