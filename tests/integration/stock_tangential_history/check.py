@@ -12,9 +12,11 @@ type pair; every scene is split into two `run` commands so that a setup happens 
 are live, where stock LIGGGHTS does not advance the shear history):
   * pair:   two spheres of different size, 45 degree oblique impact with spin (slip, then stick)
   * wall:   a sphere onto the plane z = 0 at 45 degrees with some spin (slip and stick)
+  * cylinder: the same impact onto the inside of a zcylinder wall (radius 4 mm)
   * bed:    14 spheres with random velocities in a periodic (x, y) box above a floor wall:
             sphere-sphere, ghost and wall contacts, a few hundred contacts in all
   * bed_options: the bed with `limitForce on tangential_damping off` in both models
+  * bed_np2: the bed on 2 MPI ranks (mpirun -np 2) in both models
 
 Asserted (expectation: the same law up to the rounding of differently ordered arithmetic,
 e.g. LIGGGHTS's v_t from r^-1 (d x w) against iDEM's w x lever, and the Hertz dashpot's
@@ -70,8 +72,16 @@ def rayleigh():
     return math.pi * 1e-3 * math.sqrt(RHO / G) / (0.1631 * max(NU) + 0.8766)
 
 
-def styles(model, options):
+def styles(model, options, cylinder=False):
     opt = (" " + options) if options else ""
+    if cylinder:  # the curved surface of a cylinder of radius 4 mm about the z axis, particles inside
+        if model == "idem":
+            return ("pair_style      hertz/mindlin tangential history%s\npair_coeff      * *\n" % opt,
+                    "fix             floor all wall/hertz/mindlin zcylinder 0.004 0.0 0.0 material 1 "
+                    "tangential history%s\n" % opt)
+        return ("pair_style      gran model hertz tangential history%s\npair_coeff      * *\n" % opt,
+                "fix             floor all wall/gran model hertz tangential history primitive type 1 "
+                "zcylinder 0.004 0.0 0.0%s\n" % opt)
     if model == "idem":
         return ("pair_style      hertz/mindlin tangential history%s\npair_coeff      * *\n" % opt,
                 "fix             floor all wall/hertz/mindlin zplane 0.0 material 1 tangential history%s\n" % opt)
@@ -96,6 +106,11 @@ def scene(name):
         atoms(lines, 2, 2, 2 * r2, (-r2 - 0.5 * gap, 0, 0), (0.5 * v * math.cos(a), -0.5 * v * math.sin(a), 0.1),
               (50.0, -100.0, 0))
         return "f f f", "-0.01 0.01 -0.01 0.01 -0.01 0.01", lines, False, v, r1, 90
+    if name == "cylinder":  # the wall scene turned towards +x, onto the inside of the cylinder
+        r, v, a = 1.0e-3, 1.0, math.radians(45.0)
+        atoms(lines, 1, 2, 2 * r, (0.004 - r - 0.05 * r, 0, 0), (v * math.cos(a), 0.1, -v * math.sin(a)),
+              (0, 100.0, 30.0))
+        return "f f f", "-0.01 0.01 -0.01 0.01 -0.01 0.01", lines, True, v, r, 90
     if name == "wall":
         r, v, a = 1.0e-3, 1.0, math.radians(45.0)
         atoms(lines, 1, 2, 2 * r, (0, 0, r + 0.05 * r), (v * math.sin(a), 0.1, -v * math.cos(a)), (0, 100.0, 30.0))
@@ -117,10 +132,14 @@ def scene(name):
     return "p p f", "0 %r 0 %r -0.002 0.008" % (L, L), lines, True, vmax * math.sqrt(3) + 0.3, rmax, 1400
 
 
+def base_scene(name):
+    return name.replace("_options", "").replace("_np2", "")
+
+
 def run(model, name, options, dt, law="history"):
-    boundary, box, lines, wall, _, _, nsteps = scene(name.replace("_options", ""))
+    boundary, box, lines, wall, _, _, nsteps = scene(base_scene(name))
     tag = "%s_%s" % (model, name)
-    pair, wall_line = styles(model, options)
+    pair, wall_line = styles(model, options, name == "cylinder")
     if law != "history":
         pair, wall_line = pair.replace("tangential history", "tangential " + law), \
             wall_line.replace("tangential history", "tangential " + law)
@@ -130,12 +149,13 @@ def run(model, name, options, dt, law="history"):
                          e00=REST[0][0], e01=REST[0][1], e10=REST[1][0], e11=REST[1][1],
                          mu00=MU[0][0], mu01=MU[0][1], mu10=MU[1][0], mu11=MU[1][1])
     text += pair + "\n".join(lines) + "\n" + (wall_line if wall else "")
-    n1 = nsteps // 2 - 3 if name != "bed" else 700
+    n1 = nsteps // 2 - 3 if not name.startswith("bed") else 700
     text += FOOTER.format(dt=repr(dt), out=out, n1=n1, n2=nsteps - n1)
     script = os.path.join(work, tag + ".in")
     open(script, "w").write(text)
     screen = os.path.join(work, tag + ".screen")
-    p = subprocess.run([exe, "-in", script, "-log", os.path.join(work, tag + ".log"), "-screen", screen],
+    launch = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"] if name.endswith("_np2") else []
+    p = subprocess.run(launch + [exe, "-in", script, "-log", os.path.join(work, tag + ".log"), "-screen", screen],
                        cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     if p.returncode != 0:
         raise RuntimeError("liggghts-idem failed (%d) for %s, see %s" % (p.returncode, tag, screen))
@@ -170,10 +190,10 @@ dt = 0.02 * rayleigh()
 print("hertz/mindlin tangential history vs stock gran hertz tangential history (dt = %.3e s)" % dt)
 print("  %-12s %6s %8s %11s %11s %11s %11s %s" % ("scene", "frames", "contact", "max|dx|/R", "max|dv|/V",
                                                    "max|dw|R/V", "max|dF|/Fmax", "max|dT|/(R Fmax)"))
-for name, options in (("pair", ""), ("wall", ""), ("bed", ""),
-                      ("bed_options", "limitForce on tangential_damping off")):
+for name, options in (("pair", ""), ("wall", ""), ("cylinder", ""), ("bed", ""),
+                      ("bed_options", "limitForce on tangential_damping off"), ("bed_np2", "")):
     a, b = run("idem", name, options, dt), run("stock", name, options, dt)
-    _, _, _, _, V, R, _ = scene(name.replace("_options", ""))
+    _, _, _, _, V, R, _ = scene(base_scene(name))
     if a.shape != b.shape:
         print("FAIL %s: different number of frames/atoms %s vs %s" % (name, a.shape, b.shape))
         failures += 1
