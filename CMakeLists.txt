@@ -16,7 +16,27 @@ option(IDEM_BUILD_LIGGGHTS "Build the LIGGGHTS styles and liggghts-idem" ON)
 option(IDEM_BUILD_TESTS "Build the tests" ON)
 option(IDEM_BUILD_COUPLER "Build foam-coupler (exchange, LIGGGHTS fix, idemFoam)" ON)
 
+option(IDEM_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer build (tests/sanitize.sh)" OFF)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# The sanitizer build (label `sanitize`, run by tests/sanitize.sh in its own build directory):
+# every iDEM target -- idem_core, idem_exchange, the styles, liggghts-idem, the unit tests --
+# is compiled and linked with ASan + UBSan; a UB finding aborts the test instead of printing
+# and going on. The third-party libraries liggghts-idem loads (Debian's libliggghts, Open MPI)
+# stay uninstrumented: ASan still checks every access made by iDEM's code and catches frees of
+# anything it allocated, and its allocator replaces malloc for the whole process.
+# idemFoam is not part of it (configure with -DIDEM_BUILD_FOAM=OFF): see tests/sanitize.sh.
+if(IDEM_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "IDEM_SANITIZE needs gcc or clang")
+  endif()
+  set(IDEM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                          -fno-sanitize-recover=undefined)
+  add_compile_options(${IDEM_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  message(STATUS "iDEM: sanitizer build (${IDEM_SANITIZE_FLAGS})")
+endif()
 
 enable_testing()
 
