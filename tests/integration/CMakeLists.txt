@@ -7,7 +7,15 @@
 # longer than CI's budget allows: label `long` too (tests/run.sh leaves them out unless
 # IDEM_LONG_TESTS=1), timeout 1800 s.
 set(IDEM_LONG_TESTS suffusion_quasi_spheres)
+# The integration tests that the sanitizer build runs too (label `sanitize`, tests/sanitize.sh):
+# short polyhedral scenes on 1 and 2 MPI ranks that go through the contact history's growth,
+# compaction, atom copies (sorting) and migration.
+set(IDEM_SANITIZE_TESTS polyhedron_collision history_stress)
 set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;IDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};WM_PROJECT_DIR=/usr/share/openfoam")
+if(IDEM_SANITIZE)
+  # no leak detection here: tests/sanitize.supp says why
+  list(APPEND _env ${IDEM_SANITIZER_ENV_MPI})
+endif()
 if(TARGET liggghts-idem)
   list(APPEND _env "LIGGGHTS_IDEM=$<TARGET_FILE:liggghts-idem>")
 endif()
@@ -45,6 +53,9 @@ foreach(dir ${IDEM_INTEGRATION_DIRS})
     set(_labels "integration")
   endif()
   set(_timeout 600)
+  if(IDEM_SANITIZE AND name IN_LIST IDEM_SANITIZE_TESTS)
+    list(APPEND _labels sanitize)
+  endif()
   if(name IN_LIST IDEM_LONG_TESTS)
     list(APPEND _labels long)
     set(_timeout 1800)
