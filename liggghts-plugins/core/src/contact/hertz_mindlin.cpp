@@ -179,15 +179,28 @@ inline double advanceBranch(double f, double f0, double scale, double advance, d
 
 }  // namespace
 
+namespace {
+/// The normal part that both tangential laws share (eqs. 5-8): F_n along the normal, written
+/// into `out`; the normal relative speed and the Hertz force for the tangential part.
+struct NormalPart {
+  double vn;
+  NormalForce hertz;
+};
+NormalPart normalPart(const ContactKinematics& k, const PairParameters& p, ContactForce& out) {
+  const double vn = k.relativeVelocity.dot(k.normal);
+  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  out.normalForceMagnitude = hertz.total;
+  out.normalForce = hertz.total * k.normal;
+  return {vn, hertz};
+}
+}  // namespace
+
 ContactForce hertzMindlin(const ContactKinematics& k, const PairParameters& p,
                           const TangentialHistory& history, double dt) {
   ContactForce out;
   const Vec3& n = k.normal;
-  const double vn = k.relativeVelocity.dot(n);
-  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const auto [vn, hertz] = normalPart(k, p, out);
   const double fn = hertz.total;
-  out.normalForceMagnitude = fn;
-  out.normalForce = fn * n;
 
   // Mindlin–Deresiewicz spring: curves scaled by mu P with P the elastic (Hertz) load, so that
   // k_t0 = 8 G* a exactly; Coulomb limit mu F_n with the total, non-negative normal force.
@@ -329,11 +342,8 @@ ContactForce hertzHistory(const ContactKinematics& k, const PairParameters& p, c
                           double dt, bool updateHistory) {
   ContactForce out;
   const Vec3& n = k.normal;
-  const double vn = k.relativeVelocity.dot(n);
-  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const auto [vn, hertz] = normalPart(k, p, out);
   const double fn = hertz.total;
-  out.normalForceMagnitude = fn;
-  out.normalForce = fn * n;
 
   const Vec3 vt = k.relativeVelocity - vn * n;
   Vec3 s = shear;
