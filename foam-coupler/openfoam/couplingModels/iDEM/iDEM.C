@@ -360,14 +360,10 @@ Foam::idem::couplingModels::iDEM::particleForces(const label outsideHere)
     const DynamicList<label>& tags = placement_.tags();
 
     link_.beginWrite(fields_.mesh.time());
-    const auto force = channel.array<ex::Field::FluidForce>();
-    ex::ParticleArray<double> coefficient;
-    ex::ParticleArray<ex::Vec3> fluidVelocity;
-    if (terms_.implicit)
-    {
-        coefficient = channel.array<ex::Field::ExchangeCoefficient>();
-        fluidVelocity = channel.array<ex::Field::FluidVelocity>();
-    }
+    const answerArrays answer = answerArraysOf(channel);
+    const auto& force = answer.force;
+    const auto& coefficient = answer.coefficient;
+    const auto& fluidVelocity = answer.fluidVelocity;
     ex::ParticleArray<ex::Quat> orientation;
     ex::ParticleArray<std::int32_t> shapeId;
     if (terms_.projectedArea)
@@ -436,19 +432,29 @@ Foam::idem::couplingModels::iDEM::particleForces(const label outsideHere)
 }
 
 
+Foam::idem::couplingModels::iDEM::answerArrays
+Foam::idem::couplingModels::iDEM::answerArraysOf(ex::ExchangeChannel& channel) const
+{
+    answerArrays answer;
+    answer.force = channel.array<ex::Field::FluidForce>();
+    if (terms_.implicit)
+    {
+        answer.coefficient = channel.array<ex::Field::ExchangeCoefficient>();
+        answer.fluidVelocity = channel.array<ex::Field::FluidVelocity>();
+    }
+    return answer;
+}
+
+
 Foam::label Foam::idem::couplingModels::iDEM::zeroParticlesOutside(const label outsideHere)
 {
     ex::ExchangeChannel& channel = link_.channel();
     auto presence = channel.presence();
     const label capacity = channel.capacity();
-    const auto force = channel.array<ex::Field::FluidForce>();
-    ex::ParticleArray<double> coefficient;
-    ex::ParticleArray<ex::Vec3> fluidVelocity;
-    if (terms_.implicit)
-    {
-        coefficient = channel.array<ex::Field::ExchangeCoefficient>();
-        fluidVelocity = channel.array<ex::Field::FluidVelocity>();
-    }
+    const answerArrays answer = answerArraysOf(channel);
+    const auto& force = answer.force;
+    const auto& coefficient = answer.coefficient;
+    const auto& fluidVelocity = answer.fluidVelocity;
     auto zero = [&](const label tag)
     {
         force[tag] = ex::Vec3{};

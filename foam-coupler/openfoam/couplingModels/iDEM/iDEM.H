@@ -236,6 +236,17 @@ private:
         //- The shapes file, the first time a polyhedron is coupled
         void readShapesIfNeeded();
 
+        //- The arrays of the CFD side's answer per particle: the fluid force and,
+        //  for implicit coupling, the exchange coefficient and the fluid velocity
+        //  (empty views otherwise)
+        struct answerArrays
+        {
+            ::idem::exchange::ParticleArray<::idem::exchange::Vec3> force;
+            ::idem::exchange::ParticleArray<double> coefficient;
+            ::idem::exchange::ParticleArray<::idem::exchange::Vec3> fluidVelocity;
+        };
+        answerArrays answerArraysOf(::idem::exchange::ExchangeChannel& channel) const;
+
         //- Zero force for the particles outside every processor's cells; returns
         //  their number
         label zeroParticlesOutside(label outsideHere);
