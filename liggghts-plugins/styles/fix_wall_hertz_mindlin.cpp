@@ -15,6 +15,7 @@
 #include "group.h"
 #include "idem/contact/sphere_contact.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -201,7 +202,7 @@ void FixWallHertzMindlin::pre_delete(bool) {
   if (modify->find_fix(historyId.c_str()) >= 0) modify->delete_fix(historyId.c_str());
 }
 
-int FixWallHertzMindlin::setmask() { return INITIAL_INTEGRATE | POST_FORCE; }
+int FixWallHertzMindlin::setmask() { return PRE_NEIGHBOR | INITIAL_INTEGRATE | POST_FORCE; }
 
 void FixWallHertzMindlin::init() {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag) {
@@ -213,6 +214,35 @@ void FixWallHertzMindlin::init() {
 }
 
 void FixWallHertzMindlin::setup(int vflag) { post_force(vflag); }
+
+void FixWallHertzMindlin::setup_pre_neighbor() { collectCandidates(); }
+
+void FixWallHertzMindlin::pre_neighbor() { collectCandidates(); }
+
+void FixWallHertzMindlin::collectCandidates() {
+  // Between two neighbour-list builds no atom moves more than skin/2 (LIGGGHTS's check), so
+  // from here on at most a skin; the list is rebuilt as well when the wall has moved skin/2:
+  // a margin of 1.5 skins covers both.
+  const double margin = 1.5 * neighbor->skin;
+  double** x = atom->x;
+  const double* radius = atom->radius;
+  const int* mask = atom->mask;
+  candidates_.clear();
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    double gap;
+    if (primitive_ == Primitive::ZCylinder) {
+      const double cx = axis_[0] + displacement_[0], cy = axis_[1] + displacement_[1];
+      gap = std::abs(std::hypot(x[i][0] - cx, x[i][1] - cy) - position_);
+    } else {
+      gap = std::abs(x[i][axis()] - planePosition());
+    }
+    if (gap < radius[i] + margin) candidates_.push_back(i);
+  }
+  candidatesWallAt_ = displacement_;
+  candidatesOf_ = atom->nlocal;
+  fullSweepDue_ = true;
+}
 
 void FixWallHertzMindlin::initial_integrate(int) {
   if (servo_) {
@@ -256,17 +286,17 @@ void FixWallHertzMindlin::post_force(int) {
   double** torque = atom->torque;
   const double* radius = atom->radius;
   const int* type = atom->type;
-  const int* mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const double dt = update->dt;
   localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
 
   const bool plane = primitive_ != Primitive::ZCylinder;
   const int planeAxis = plane ? axis() : 0;
   const double planeAt = plane ? planePosition() : 0.0;
+  if (atom->nlocal != candidatesOf_ ||
+      (displacement_ - candidatesWallAt_).squaredNorm() > 0.25 * neighbor->skin * neighbor->skin)
+    collectCandidates();
   history_->beginSweep();
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+  for (const int i : candidates_) {
     if (plane && std::abs(x[i][planeAxis] - planeAt) >= radius[i]) continue;  // cheap reject
     const Vec3 xi = toVec3(x[i]);
     Vec3 point, normal;
@@ -289,7 +319,12 @@ void FixWallHertzMindlin::post_force(int) {
       localForce_[d] -= force[d];
     }
   }
-  history_->endSweep();
+  // No other atom made a record since the last full sweep (see endSweepOf).
+  if (fullSweepDue_)
+    history_->endSweep();
+  else
+    history_->endSweepOf(candidates_);
+  fullSweepDue_ = false;
   if (servo_) {  // the servo needs the total force every step
     MPI_Allreduce(localForce_, globalForce_, 3, MPI_DOUBLE, MPI_SUM, world);
     reducedStep_ = update->ntimestep;

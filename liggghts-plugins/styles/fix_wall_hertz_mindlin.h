@@ -5,6 +5,8 @@
 #ifndef LMP_FIX_WALL_HERTZ_MINDLIN_H
 #define LMP_FIX_WALL_HERTZ_MINDLIN_H
 
+#include <vector>
+
 #include "fix.h"
 #include "hertz_mindlin_materials.h"
 #include "idem/contact/hertz_mindlin.h"
@@ -28,6 +30,8 @@ class FixWallHertzMindlin : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void initial_integrate(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
@@ -56,6 +60,14 @@ class FixWallHertzMindlin : public Fix {
   void parseServo(int narg, char** arg, int& iarg);
   void setOpening(const char* value, const char* context);
   int axis() const;  // 0, 1, 2 for x/y/zplane
+  void collectCandidates();
+
+  // The local atoms of the group that can reach the wall before the next neighbour-list build
+  // (as stock wall/gran's primitive walls keep one): the per-step sweep visits only these.
+  std::vector<int> candidates_;
+  idem::contact::Vec3 candidatesWallAt_ = idem::contact::Vec3::Zero();  // displacement_ then
+  int candidatesOf_ = -1;  // atom->nlocal then
+  bool fullSweepDue_ = true;  // the history's first sweep over a new list covers every atom
 
   Primitive primitive_ = Primitive::ZPlane;
   double position_ = 0.0;            // plane coordinate, or cylinder radius
