@@ -3,14 +3,18 @@
 # `gran model hertz tangential history` (+ wall/gran) on the same settled packing of 5200 spheres.
 #   bash validation/benchmark-spheres/run.sh [--strict]
 # Settles the packing once (stock model, /usr/bin/liggghts), then times NSTEPS steps of
-#   idem   liggghts-idem  + hertz/mindlin        (the style under test)
-#   stock  liggghts-idem  + gran hertz/history   (the reference, same executable)
-#   plain  /usr/bin/liggghts + gran hertz/history (shows the executable itself costs nothing)
+#   idem      liggghts-idem  + hertz/mindlin        (the style under test)
+#   idemhist  liggghts-idem  + hertz/mindlin tangential history (stock's tangential law)
+#   stock     liggghts-idem  + gran hertz/history   (the reference, same executable)
+#   plain     /usr/bin/liggghts + gran hertz/history (shows the executable itself costs nothing)
+# and the walls alone (walls.in: 1600 spheres resting apart on the floor, with and without the
+# five walls of each model: walls_* and nowalls_*).
 # REPEATS times each, interleaved, one LIGGGHTS at a time, every run under /usr/bin/time -v.
 # Cost = LIGGGHTS's own "Loop time" (and "Pair time") / (atoms * steps); the minimum over the
 # repeats is reported. Writes results/benchmark.csv (every run) and results/benchmark.md
-# (summary table), stamped with date, commit and machine. --strict: exit 1 if the target
-# (hertz/mindlin at most 1.2x the stock loop cost) is missed.
+# (summary table), stamped with date, commit and machine. --strict: exit 1 if a target is
+# missed (issue 18: hertz/mindlin <= 1.5x, tangential history <= 1.1x the stock loop cost; the
+# walls <= 1.2x stock wall/gran's).
 # Environment: LIGGGHTS_IDEM, LIGGGHTS_STOCK (/usr/bin/liggghts), NSTEPS (2000), REPEATS (3),
 #              SETTLE_STEPS (20000), BENCH_WORKDIR (a new /tmp directory).
 set -euo pipefail
@@ -44,17 +48,26 @@ echo "settling 5200 spheres for $SETTLE_STEPS steps (stock model) ..."
 
 RUNS="$WORK/runs.csv"
 echo "run,model,executable,repeat,atoms,steps,loop_s,pair_s,max_rss_kb,load1" > "$RUNS"
+# run: executable, model, input, extra variables. walls_* / nowalls_*: the walls-alone scene
+# (walls.in) with and without the five wall fixes; their difference is the walls' cost.
+spec() {
+  case $1 in
+    idem) echo "$IDEM idem bench.in" ;;
+    idemhist) echo "$IDEM idemhist bench.in" ;;
+    stock) echo "$IDEM stock bench.in" ;;
+    plain) echo "$STOCK stock bench.in" ;;
+    walls_*) echo "$IDEM ${1#walls_} walls.in -var part model" ;;
+    nowalls_*) echo "$IDEM ${1#nowalls_} walls.in -var part pair" ;;
+  esac
+}
 for rep in $(seq 1 "$REPEATS"); do
-  for run in idem stock plain; do
-    case $run in
-      idem) exe="$IDEM"; model=idem ;;
-      stock) exe="$IDEM"; model=stock ;;
-      plain) exe="$STOCK"; model=stock ;;
-    esac
+  for run in idem idemhist stock plain walls_idem walls_idemhist walls_stock nowalls_idem nowalls_idemhist nowalls_stock; do
+    read -r exe model input extra <<< "$(spec $run)"
     load1="$(cut -d' ' -f1 /proc/loadavg)"
     tag="${run}_${rep}"
-    /usr/bin/time -v "$exe" -in "$HERE/bench.in" -var data settled.data -var dir "$HERE" -var model $model \
-      -var nsteps "$NSTEPS" -log "$tag.log" -screen "$tag.screen" 2> "$tag.time" \
+    # shellcheck disable=SC2086
+    /usr/bin/time -v "$exe" -in "$HERE/$input" -var data settled.data -var dir "$HERE" -var model $model \
+      -var nsteps "$NSTEPS" $extra -log "$tag.log" -screen "$tag.screen" 2> "$tag.time" \
       || fail "$run run $rep failed (see $WORK/$tag.screen)"
     loop="$(awk '/^Loop time of/ {print $4}' "$tag.screen" | tail -1)"
     atoms="$(sed -n 's/^Loop time of .* with \([0-9]*\) atoms.*/\1/p' "$tag.screen" | tail -1)"
@@ -62,7 +75,7 @@ for rep in $(seq 1 "$REPEATS"); do
     rss="$(awk -F': ' '/Maximum resident set size/ {print $2}' "$tag.time")"
     [ -n "$loop" ] && [ -n "$pair" ] && [ -n "$rss" ] || fail "could not read the timings of $tag"
     echo "$run,$model,$exe,$rep,$atoms,$NSTEPS,$loop,$pair,$rss,$load1" >> "$RUNS"
-    printf '  %-5s repeat %d: loop %8.3f s  pair %8.3f s  max RSS %7d kB  (load %s)\n' "$run" "$rep" "$loop" "$pair" "$rss" "$load1"
+    printf '  %-16s repeat %d: loop %8.3f s  pair %8.3f s  max RSS %7d kB  (load %s)\n' "$run" "$rep" "$loop" "$pair" "$rss" "$load1"
   done
 done
 
