@@ -8,6 +8,7 @@
 # steps, a contact census, NSTEP timed steps, a census):
 #   stock   stock LIGGGHTS `gran model hertz tangential history` + `wall/gran` (the reference)
 #   sphere  iDEM `hertz/mindlin` + `wall/hertz/mindlin`, on the same settled bed as stock
+#   spherehist  the same with `tangential history` (stock's tangential law), same bed
 #   ar0.5, ar1, ar2  25-corner polyhedra AR 0.5 / 1.0 / 2.0, `polyhedron/hertz/mindlin detection
 #           fast` + `wall/polyhedron` + `nve/polyhedron`, each poured and settled in the same box
 #           with the same grading and seeds
@@ -30,8 +31,8 @@
 #   POURED_RESTARTS a work directory of an earlier run: time its settled beds (NAME.restart)
 #                   again instead of pouring (restarts carry no contact history; a binary whose
 #                   restart layout changed cannot read them)
-#   POURED_SCENES   subset of "stock sphere ar0.5 ar1 ar2" (sphere needs stock's bed: both
-#                   are timed on the bed poured by stock)
+#   POURED_SCENES   subset of "stock sphere spherehist ar0.5 ar1 ar2" (the spheres are all
+#                   timed on the bed poured by stock)
 #   POURED_JOBS     untimed runs (pours, memory rows) at once (default nproc); the timed runs
 #                   are one at a time, after them
 #   POURED_NP (2000), POURED_W (box side, m; default from NP: twice the bed volume at a solid
@@ -65,7 +66,7 @@ else
   MEM_NX=${MEM_NX:-71}; MEM_NZ=${MEM_NZ:-10}; MEM_NSTEP=${MEM_NSTEP:-4000}; TAG=poured
 fi
 FILL=${POURED_FILL:-0.25}
-SCENES="${POURED_SCENES:-stock sphere ar0.5 ar1 ar2}"
+SCENES="${POURED_SCENES:-stock sphere spherehist ar0.5 ar1 ar2}"
 MEM_SCENES="${MEM_SCENES:-stock sphere ar1}"
 # box side: a cube of twice the bed volume (mean grain volume of the grading 3 / sum(1/V_i),
 # solid fraction 0.6), rounded to 0.1 mm: 71.8 mm for 2000 grains, the bed about half as high
@@ -80,6 +81,7 @@ WORK="$(cd "$WORK" && pwd)"
 # a copy of the executable: a relink during the run cannot mix binaries
 cp "$SRC" "$WORK/liggghts-idem"
 cp "$HERE"/stock.styles "$HERE"/stock.walls "$HERE"/sphere.styles "$HERE"/sphere.walls \
+   "$HERE"/spherehist.styles "$HERE"/spherehist.walls \
    "$HERE"/polyhedron.styles "$HERE"/polyhedron.walls "$WORK/"
 STAMP="$RES/${TAG}_stamp.txt"; [ $TIMING = 0 ] && STAMP="$RES/${TAG}_memory_stamp.txt"
 # asked before the stamp is rewritten (it lies in this repository)
@@ -108,7 +110,7 @@ launch() {  # NAME INPUT VAR VALUE ...: one LIGGGHTS process under /usr/bin/time
       > "$name.screen" 2> "$name.time" < /dev/null \
       || { tail -n 20 "$name.screen" >&2; tail -n 5 "$name.time" >&2; echo "poured.sh: run $name failed" >&2; exit 1; }
 }
-kind_of() { case "$1" in stock|sphere) echo "$1" ;; ar*) echo polyhedron ;; esac; }
+kind_of() { case "$1" in stock|sphere|spherehist) echo "$1" ;; ar*) echo polyhedron ;; esac; }
 ar_of() { case "$1" in ar*) echo "${1#ar}" | sed 's/^1$/1.0/; s/^2$/2.0/' ;; *) echo 1.0 ;; esac; }
 pour() {  # SCENE: settle a bed (or take it from POURED_RESTARTS)
   local s=$1
@@ -153,7 +155,7 @@ memory_run() {
       NSTEP "$MEM_NSTEP" OUT "mem_$s" CENSUS $census
 }
 for s in $SCENES; do
-  case "$s" in stock|sphere|ar0.5|ar1|ar2) ;; *) echo "poured.sh: unknown scene $s (stock sphere ar0.5 ar1 ar2)" >&2; exit 2 ;; esac
+  case "$s" in stock|sphere|spherehist|ar0.5|ar1|ar2) ;; *) echo "poured.sh: unknown scene $s (stock sphere spherehist ar0.5 ar1 ar2)" >&2; exit 2 ;; esac
 done
 for s in $MEM_SCENES; do
   case "$s" in stock|sphere|ar0.5|ar1|ar2) ;; *) echo "poured.sh: unknown memory scene $s" >&2; exit 2 ;; esac
@@ -165,14 +167,14 @@ if [ $TIMING = 1 ]; then
   for s in ar2 ar0.5 ar1; do
     case " $SCENES " in *" $s "*) background pour "$s" ;; esac
   done
-  case " $SCENES " in *" sphere "*|*" stock "*) background pour stock ;; esac
+  case " $SCENES " in *" sphere"*|*" stock "*) background pour stock ;; esac
 fi
 while [ ${#PIDS[@]} -gt 0 ]; do wait_one; done
 [ $FAILED = 0 ] || { echo "poured.sh: an untimed run failed (screens in $WORK)" >&2; exit 1; }
 if [ $TIMING = 1 ]; then
   for s in $SCENES; do
     case "$s" in
-      stock|sphere) timed "$s" stock ;;
+      stock|sphere|spherehist) timed "$s" stock ;;
       *) timed "$s" "$s" ;;
     esac
   done

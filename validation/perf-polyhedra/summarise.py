@@ -174,12 +174,13 @@ def poured():
     tag = sys.argv[sys.argv.index("--tag") + 1]
     memory_only = "--memory-only" in sys.argv
     names = dict(stock="stock LIGGGHTS gran hertz/history + wall/gran",
-                 sphere="hertz/mindlin + wall/hertz/mindlin")
+                 sphere="hertz/mindlin + wall/hertz/mindlin",
+                 spherehist="hertz/mindlin tangential history + wall/hertz/mindlin tangential history")
     def method(run):
         return names.get(run, "polyhedron/hertz/mindlin fast + wall/polyhedron")
 
     def scene(run):
-        return "spheres" if run in ("stock", "sphere") else "25 corners AR " + format(float(run[2:]), ".1f")
+        return "spheres" if run in ("stock", "sphere", "spherehist") else "25 corners AR " + format(float(run[2:]), ".1f")
 
     def bench(text, key):  # the fields of a `BENCH key a 1 b 2` line as a dict of strings
         m = re.search(r"^BENCH " + key + r" (.*)$", text, re.M)
@@ -191,7 +192,7 @@ def poured():
         return int(f[2]) * 1e-9 if len(f) >= 3 else sum(int(x) for x in f[:2]) / clk
 
     clk = os.sysconf("SC_CLK_TCK")
-    present = [r for r in ("stock", "sphere", "ar0.5", "ar1", "ar2")
+    present = [r for r in ("stock", "sphere", "spherehist", "ar0.5", "ar1", "ar2")
                if os.path.exists(os.path.join(work, r + ".screen"))]
     if not memory_only:
         rows = []
@@ -207,7 +208,7 @@ def poured():
                 con = ov
             else:
                 con = [local_entries(os.path.join(work, f"{run}_{k}.contacts")) for k in (0, 1)]
-            bed = "stock" if run in ("stock", "sphere") else run
+            bed = "stock" if run in ("stock", "sphere", "spherehist") else run
             ptext = open(os.path.join(work, f"pour_{bed}.screen")).read()
             pl = re.search(r"Loop time of (\S+) on \d+ procs for (\d+) steps", ptext)
             settled, pour_info = bench(ptext, "settled"), bench(ptext, "pour")
@@ -295,11 +296,11 @@ def poured():
                       f"{f(r['pour_loop'], '.1f')} | {f(1000 * float(r['bed_top']), '.1f')} | "
                       f"{f(r['ke_settled'], '.2e')} / {f(r['ke_warm'], '.2e')} / {f(r['ke_end'], '.2e')} |")
         for r in trows:
-            for run, lim in (("ar1", 8.0), ("ar2", 12.0)):
+            for run, lim, issue in (("ar1", 8.0, 17), ("ar2", 12.0, 17), ("sphere", 1.5, 18), ("spherehist", 1.1, 18)):
                 if r["run"] == run:
                     v = float(r["ratio_loop"])
-                    notes.append(f"target: {run} loop / stock spheres = {v:.1f}x (issue 17: <= {lim:.0f}x): "
-                                 f"{'met' if v <= lim else 'MISSED'} (CPU time: {float(r['ratio_cpu']):.1f}x)")
+                    notes.append(f"target: {run} loop / stock spheres = {v:.2f}x (issue {issue}: <= {lim:g}x): "
+                                 f"{'met' if v <= lim else 'MISSED'} (CPU time: {float(r['ratio_cpu']):.2f}x)")
     mrows = read(tag + "_memory.csv")
     if mrows:
         if md:
