@@ -186,45 +186,42 @@ double* FixContactHistoryIdem::find(int i, tagint partner, bool create) {
 }
 
 template <class Keep>
-void FixContactHistoryIdem::compactAtom(int i, Keep keep) {
-  const int n = npartner_[i];
-  if (n == 0) {
-    if (first_[i] >= 0) trimChain(i, 0);  // an empty block reserved for a record not made
-    return;
-  }
-  int kept = 0;
-  int rb = first_[i], rk = 0;  // read position: block, slot in the block
-  int wb = rb, wk = 0;         // write position
-  for (int k = 0; k < n; ++k) {
-    const long from = recordOf(rb, rk);
-    if (keep(from)) {
-      const long to = recordOf(wb, wk);
-      if (to != from) copyRecord(from, to);
-      ++kept;
-      if (++wk == blockSize_ && kept < n) {
-        wb = next_[wb];
-        wk = 0;
-      }
-    }
-    if (++rk == blockSize_ && k + 1 < n) {
-      rb = next_[rb];
-      rk = 0;
-    }
-  }
-  // rb is the block of the last record: blocks after it were reserved and not used
-  if (kept != n) {
-    ++generation_;
-    npartner_[i] = kept;
-    trimChain(i, kept);  // the blocks the erased records leave empty
-  } else if (next_[rb] >= 0) {
-    trimChain(i, kept);
-  }
-}
-
-template <class Keep>
 void FixContactHistoryIdem::compact(Keep keep) {
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; ++i) compactAtom(i, keep);
+  for (int i = 0; i < nlocal; ++i) {
+    const int n = npartner_[i];
+    if (n == 0) {
+      if (first_[i] >= 0) trimChain(i, 0);  // an empty block reserved for a record not made
+      continue;
+    }
+    int kept = 0;
+    int rb = first_[i], rk = 0;  // read position: block, slot in the block
+    int wb = rb, wk = 0;         // write position
+    for (int k = 0; k < n; ++k) {
+      const long from = recordOf(rb, rk);
+      if (keep(from)) {
+        const long to = recordOf(wb, wk);
+        if (to != from) copyRecord(from, to);
+        ++kept;
+        if (++wk == blockSize_ && kept < n) {
+          wb = next_[wb];
+          wk = 0;
+        }
+      }
+      if (++rk == blockSize_ && k + 1 < n) {
+        rb = next_[rb];
+        rk = 0;
+      }
+    }
+    // rb is the block of the last record: blocks after it were reserved and not used
+    if (kept != n) {
+      ++generation_;
+      npartner_[i] = kept;
+      trimChain(i, kept);  // the blocks the erased records leave empty
+    } else if (next_[rb] >= 0) {
+      trimChain(i, kept);
+    }
+  }
   // Slots at or beyond nlocal hold no atom of this rank (ghosts, atoms that left or were
   // copied elsewhere): their chains are garbage.
   for (int j = nlocal; j < slotsInUse_; ++j) {
@@ -236,10 +233,6 @@ void FixContactHistoryIdem::compact(Keep keep) {
 
 void FixContactHistoryIdem::endSweep() {
   compact([this](long r) { return stampAt(r) == sweep_; });
-}
-
-void FixContactHistoryIdem::endSweepOf(const std::vector<int>& atoms) {
-  for (const int i : atoms) compactAtom(i, [this](long r) { return stampAt(r) == sweep_; });
 }
 
 void FixContactHistoryIdem::dropStale() {

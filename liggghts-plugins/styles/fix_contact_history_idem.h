@@ -85,10 +85,6 @@ class FixContactHistoryIdem : public Fix {
   void reserveOne(int i);
   /// Erases the records of local atoms that find() did not visit since beginSweep().
   void endSweep();
-  /// endSweep() over the listed local atoms only: for a caller that visits no other atom and
-  /// has, since its last full endSweep(), made records for none (a wall's candidates between
-  /// two neighbour-list builds), the same result at the cost of the list.
-  void endSweepOf(const std::vector<int>& atoms);
 
  private:
   // A record index is block << slotBits_ | slot; block b is number (b & chunkMask_) of chunk
@@ -125,8 +121,6 @@ class FixContactHistoryIdem : public Fix {
   /// the chains of slots at or beyond nlocal (atoms that left or were copied elsewhere).
   template <class Keep>
   void compact(Keep keep);
-  template <class Keep>
-  void compactAtom(int i, Keep keep);  // the records of local atom i
 
   /// For restart files under oneRecordPerPair: per local atom, the records that its partners
   /// hold for it and it lacks (built at the first size_restart / maxsize_restart of a write).

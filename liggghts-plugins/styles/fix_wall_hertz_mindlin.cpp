@@ -241,6 +241,7 @@ void FixWallHertzMindlin::collectCandidates() {
   }
   candidatesWallAt_ = displacement_;
   candidatesOf_ = atom->nlocal;
+  candidateRecords_.assign(candidates_.size(), kUnknown);
   fullSweepDue_ = true;
 }
 
@@ -280,37 +281,58 @@ bool FixWallHertzMindlin::wallFrame(const Vec3& x, Vec3& point, Vec3& normal) co
   return false;
 }
 
+bool FixWallHertzMindlin::touching(int i, idem::contact::Contact& contact) {
+  const double* xi = atom->x[i];
+  const double radius = atom->radius[i];
+  if (primitive_ != Primitive::ZCylinder && std::abs(xi[axis()] - planePosition()) >= radius)
+    return false;  // cheap reject
+  const Vec3 x = toVec3(xi);
+  Vec3 point, normal;
+  if (!wallFrame(x, point, normal)) return false;
+  // first phase: the bounding sphere (quick reject), then the size filter, then the body
+  if ((x - point).dot(normal) >= radius) return false;
+  if (opening_ > 0.0 && particleSize(i) <= opening_) return false;
+  return contactOf(i, point, normal, contact);
+}
+
+void FixWallHertzMindlin::zeroRecord(int i, long& record) {
+  if (record == kAbsent) return;
+  if (record == kUnknown) record = history_->recordIndex(i, 0, false);
+  if (record >= 0) std::fill_n(history_->values(record), TangentialHistory::kSize, 0.0);
+  record = kAbsent;
+}
+
 void FixWallHertzMindlin::post_force(int) {
-  double** x = atom->x;
   double** f = atom->f;
   double** torque = atom->torque;
-  const double* radius = atom->radius;
   const int* type = atom->type;
   const double dt = update->dt;
   localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
-
-  const bool plane = primitive_ != Primitive::ZCylinder;
-  const int planeAxis = plane ? axis() : 0;
-  const double planeAt = plane ? planePosition() : 0.0;
   if (atom->nlocal != candidatesOf_ ||
       (displacement_ - candidatesWallAt_).squaredNorm() > 0.25 * neighbor->skin * neighbor->skin)
     collectCandidates();
+  if (history_->generation() != cachedGeneration_) {  // records moved: the indices are stale
+    std::fill(candidateRecords_.begin(), candidateRecords_.end(), kUnknown);
+    cachedGeneration_ = history_->generation();
+  }
   history_->beginSweep();
-  for (const int i : candidates_) {
-    if (plane && std::abs(x[i][planeAxis] - planeAt) >= radius[i]) continue;  // cheap reject
-    const Vec3 xi = toVec3(x[i]);
-    Vec3 point, normal;
-    if (!wallFrame(xi, point, normal)) continue;
-    // first phase: the bounding sphere (quick reject), then the size filter, then the body
-    if ((xi - point).dot(normal) >= radius[i]) continue;
-    if (opening_ > 0.0 && particleSize(i) <= opening_) continue;
+  for (size_t k = 0; k < candidates_.size(); ++k) {
+    const int i = candidates_[k];
+    long& record = candidateRecords_[k];
     idem::contact::Contact contact;
-    if (!contactOf(i, point, normal, contact)) continue;
-    double* record = history_->find(i, 0, true);
+    if (!touching(i, contact)) {
+      zeroRecord(i, record);
+      continue;
+    }
+    if (record < 0)
+      record = history_->recordIndex(i, 0, true);
+    else
+      history_->markVisited(record);
+    double* values = history_->values(record);
     const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
-                                                  materials_.pair(type[i], materialType_), record,
+                                                  materials_.pair(type[i], materialType_), values,
                                                   dt, !update->setupflag);
-    result.history.toArray(record);
+    result.history.toArray(values);
     const Vec3 force = result.normalForce + result.tangentialForce;
     const Vec3 moment = contact.leverI.cross(force);  // whole force: see pair hertz/mindlin
     for (int d = 0; d < 3; ++d) {
@@ -319,11 +341,10 @@ void FixWallHertzMindlin::post_force(int) {
       localForce_[d] -= force[d];
     }
   }
-  // No other atom made a record since the last full sweep (see endSweepOf).
-  if (fullSweepDue_)
-    history_->endSweep();
-  else
-    history_->endSweepOf(candidates_);
+  // The first sweep over a new list of candidates erases the records of every atom it did not
+  // visit; until the next list, only candidates make records, and an opened contact's record
+  // is zeroed in place (a zero record is a fresh one) instead of being erased.
+  if (fullSweepDue_) history_->endSweep();
   fullSweepDue_ = false;
   if (servo_) {  // the servo needs the total force every step
     MPI_Allreduce(localForce_, globalForce_, 3, MPI_DOUBLE, MPI_SUM, world);

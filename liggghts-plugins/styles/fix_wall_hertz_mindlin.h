@@ -68,6 +68,15 @@ class FixWallHertzMindlin : public Fix {
   idem::contact::Vec3 candidatesWallAt_ = idem::contact::Vec3::Zero();  // displacement_ then
   int candidatesOf_ = -1;  // atom->nlocal then
   bool fullSweepDue_ = true;  // the history's first sweep over a new list covers every atom
+  // Each candidate's record index (as the pair styles keep per neighbour entry): kUnknown after
+  // a new list or a history relayout (generation change), kAbsent when it has no live record.
+  static constexpr long kUnknown = -2, kAbsent = -3;
+  std::vector<long> candidateRecords_;
+  unsigned cachedGeneration_ = 0;
+  /// Whether candidate i touches the wall, and the contact if it does.
+  bool touching(int i, idem::contact::Contact& contact);
+  /// An opened contact: the record of candidate i, if any, is zeroed in place.
+  void zeroRecord(int i, long& record);
 
   Primitive primitive_ = Primitive::ZPlane;
   double position_ = 0.0;            // plane coordinate, or cylinder radius
