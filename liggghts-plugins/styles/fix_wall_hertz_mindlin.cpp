@@ -186,7 +186,7 @@ void FixWallHertzMindlin::post_create() {
   // constructor: Modify::add_fix must not be re-entered while it constructs this fix.
   const std::string historyId = std::string(id) + "_history";
   if (modify->find_fix(historyId.c_str()) < 0) {
-    const std::string size = std::to_string(TangentialHistory::kSize);
+    const std::string size = std::to_string(idem::contact::lawRecordSize(options_.twisting));
     // one wall: at most one contact per atom
     char* fixarg[6] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
                        const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str()),
@@ -277,12 +277,13 @@ void FixWallHertzMindlin::post_force(int) {
     idem::contact::Contact contact;
     if (!contactOf(i, point, normal, contact)) continue;
     double* record = history_->find(i, 0, true);
-    const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
-                                                  materials_.pair(type[i], materialType_), record,
-                                                  dt, !update->setupflag);
-    result.history.toArray(record);
+    double twisting = 0.0;
+    const auto result = idem::contact::contactStep(
+        options_.tangential, options_.twisting, contact.kinematics, contact.patchArea,
+        materials_.pair(type[i], materialType_), record, dt, !update->setupflag, twisting);
     const Vec3 force = result.normalForce + result.tangentialForce;
-    const Vec3 moment = contact.leverI.cross(force);  // whole force: see pair hertz/mindlin
+    // whole force (see pair hertz/mindlin) and the twisting couple
+    const Vec3 moment = contact.leverI.cross(force) + twisting * contact.kinematics.normal;
     for (int d = 0; d < 3; ++d) {
       f[i][d] += force[d];
       torque[i][d] += moment[d];

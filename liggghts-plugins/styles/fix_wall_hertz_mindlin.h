@@ -51,6 +51,8 @@ class FixWallHertzMindlin : public Fix {
   double planePosition() const;
   const idem::contact::Vec3& wallVelocity() const { return velocity_; }
   bool inside() const { return inside_; }
+  /// Whether the law needs the contact's patch area (twisting_friction patch).
+  bool wantsPatchArea() const { return options_.twisting != idem::contact::TwistingModel::Off; }
 
  private:
   void parseServo(int narg, char** arg, int& iarg);

@@ -50,6 +50,9 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
     result = np::planeSpringContact(body, np::PlaneWall{point, normal});
   }
   if (!result.colliding()) return false;
+  // The twisting patch: the particle's cross-section with the plane (only when asked for).
+  if (wantsPatchArea() && primitive() != Primitive::ZCylinder)
+    result.contactArea = np::planeContact(body, np::PlaneWall{point, normal}).contactArea;
   const BodyState state{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
   const auto c = np::makeWallContact(result, state, shapes_->equivalentDiameter(i), wallVelocity());
   if (!c) return false;

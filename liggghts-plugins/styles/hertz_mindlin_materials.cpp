@@ -21,7 +21,8 @@ namespace idem::liggghts {
 int HertzMindlinOptions::parse(LAMMPS* lmp, const char* style, int narg, char** arg, int iarg) {
   const char* key = arg[iarg];
   const bool ours = !strcmp(key, "limitForce") || !strcmp(key, "restitutionMapping") ||
-                    !strcmp(key, "tangential") || !strcmp(key, "tangential_damping");
+                    !strcmp(key, "tangential") || !strcmp(key, "tangential_damping") ||
+                    !strcmp(key, "twisting_friction");
   if (!ours) return 0;
   if (iarg + 1 >= narg) {
     const std::string msg = std::string(style) + ": keyword " + key + " needs a value";
@@ -45,6 +46,13 @@ int HertzMindlinOptions::parse(LAMMPS* lmp, const char* style, int narg, char** 
     onOff(limitForce);
   } else if (!strcmp(key, "tangential_damping")) {
     onOff(tangentialDamping);
+  } else if (!strcmp(key, "twisting_friction")) {
+    if (!strcmp(value, "off"))
+      twisting = idem::contact::TwistingModel::Off;
+    else if (!strcmp(value, "patch"))
+      twisting = idem::contact::TwistingModel::Patch;
+    else
+      reject("off or patch");
   } else if (!strcmp(key, "tangential")) {
     if (!strcmp(value, "mindlin_deresiewicz"))
       tangential = idem::contact::TangentialLaw::MindlinDeresiewicz;

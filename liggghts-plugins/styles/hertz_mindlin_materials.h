@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "idem/contact/hertz_mindlin.h"
+#include "idem/contact/twisting.h"
 #include "pointers.h"
 
 namespace idem::liggghts {
@@ -18,13 +19,15 @@ struct HertzMindlinOptions {
   idem::contact::TangentialLaw tangential = idem::contact::TangentialLaw::MindlinDeresiewicz;
   /// LIGGGHTS's `tangential_damping on|off` (on: the tangential dashpot of either law).
   bool tangentialDamping = true;
+  /// Twisting friction of the contact patch (keyword `twisting_friction off|patch`).
+  idem::contact::TwistingModel twisting = idem::contact::TwistingModel::Off;
 
   /// Consumes `keyword value` at arg[iarg] if it is one of ours; returns the number of
   /// arguments consumed (0 if the keyword is not one of these).
   int parse(LAMMPS_NS::LAMMPS* lmp, const char* style, int narg, char** arg, int iarg);
   static const char* keywordList() {
     return "tangential mindlin_deresiewicz|history, limitForce on|off, tangential_damping on|off, "
-           "restitutionMapping tsuji|exact";
+           "restitutionMapping tsuji|exact, twisting_friction off|patch";
   }
 };
 

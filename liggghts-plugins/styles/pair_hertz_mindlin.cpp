@@ -120,7 +120,7 @@ void PairHertzMindlin::init_style() {
   if (ifix >= 0) {
     history_ = static_cast<FixContactHistoryIdem*>(modify->fix[ifix]);
   } else {
-    std::string size = std::to_string(TangentialHistory::kSize + geometryHistorySize());
+    std::string size = std::to_string(lawRecordSize() + geometryHistorySize());
     char* fixarg[4] = {const_cast<char*>(kHistoryFixId), const_cast<char*>("all"),
                        const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str())};
     modify->add_fix(4, fixarg);
@@ -131,7 +131,7 @@ void PairHertzMindlin::init_style() {
   // record (a's). On several ranks both atoms keep one, so that the record goes along
   // with whichever atom migrates (LIGGGHTS moves atoms between ranks in many commands).
   history_->setOneRecordPerPair(comm->nprocs == 1);
-  if (history_->historySize() != TangentialHistory::kSize + geometryHistorySize()) {
+  if (history_->historySize() != lawRecordSize() + geometryHistorySize()) {
     const std::string msg = std::string(styleName()) +
                             ": the contact history of an earlier pair style is still defined; "
                             "use 'clear' before changing pair styles";
@@ -191,6 +191,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
   const bool keepsGeometry = geometryHistorySize() > 0;
   const bool onePerPair = history_->oneRecordPerPair();
   const int historySize = history_->historySize();
+  const int lawSize = lawRecordSize();
   if (recordContacts_) contacts_.clear();
   const int inum = list->inum;
   const int* ilist = list->ilist;
@@ -281,12 +282,12 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
         recordB = records.b >= 0 ? history_->values(records.b) : nullptr;
       };
       if (keepsGeometry) openRecords();
-      double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + TangentialHistory::kSize : nullptr;
+      double* geometry = keepsGeometry ? (recordA ? recordA : recordB) + lawSize : nullptr;
       idem::contact::Contact contact;
       const bool touching = contactOf(a, b, geometry, contact);
       if (keepsGeometry) {
         double* other = recordA ? recordB : nullptr;  // the second local record, if any
-        if (!touching) std::fill_n(recordA ? recordA : recordB, TangentialHistory::kSize, 0.0);
+        if (!touching) std::fill_n(recordA ? recordA : recordB, lawSize, 0.0);
         if (other) std::copy_n(recordA, historySize, other);
       }
       if (!touching) {
@@ -296,17 +297,20 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       if (!keepsGeometry) openRecords();
 
       // (no history update in the setup's force evaluation under `tangential history`, as LIGGGHTS)
-      const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
-                                                    materials_.pair(type[a], type[b]),
-                                                    recordA ? recordA : recordB, dt, !update->setupflag);
-      if (recordA) result.history.toArray(recordA);
-      if (recordB) result.history.toArray(recordB);
+      double twisting = 0.0;
+      const auto result = idem::contact::contactStep(
+          options_.tangential, options_.twisting, contact.kinematics, contact.patchArea,
+          materials_.pair(type[a], type[b]), recordA ? recordA : recordB, dt, !update->setupflag,
+          twisting);
+      if (recordA && recordB) std::copy_n(recordA, lawSize, recordB);
 
       const Vec3 force = result.normalForce + result.tangentialForce;
       // Torque of the whole force about each centre: for spheres the normal force passes
-      // through the centres (its moment vanishes to rounding), for polyhedra it does not.
-      const Vec3 torqueA = contact.leverI.cross(force);
-      const Vec3 torqueB = contact.leverJ.cross(-force);
+      // through the centres (its moment vanishes to rounding), for polyhedra it does not; and
+      // the twisting couple about the normal (twisting_friction patch).
+      const Vec3 couple = twisting * contact.kinematics.normal;
+      const Vec3 torqueA = contact.leverI.cross(force) + couple;
+      const Vec3 torqueB = contact.leverJ.cross(-force) - couple;
       for (int d = 0; d < 3; ++d) {
         if (localA) {
           f[a][d] += force[d];

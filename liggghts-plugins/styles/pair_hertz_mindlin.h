@@ -52,6 +52,8 @@ class PairHertzMindlin : public Pair {
   /// Doubles of geometry state kept per contact after the tangential history (e.g. a
   /// separating-direction cache). With 0, records exist only while the pair touches.
   virtual int geometryHistorySize() const { return 0; }
+  /// Doubles of the law's part of a contact record (first in the record).
+  int lawRecordSize() const { return idem::contact::lawRecordSize(options_.twisting); }
   virtual void initGeometry() {}
   /// Contact of atoms a and b (a has the lower tag) whose bounding spheres overlap; false if
   /// the bodies do not touch. `geometryHistory` (geometryHistorySize() doubles, or nullptr).

@@ -137,6 +137,7 @@ struct ContactKinematics {
   Vec3 relativeVelocity = Vec3::Zero();  ///< v_i - v_j at the contact point
   double equivalentRadius = 0.0;      ///< R*, eq. 10
   double effectiveMass = 0.0;         ///< m*, eq. 9
+  double twistRate = 0.0;             ///< (omega_i - omega_j) . normal (twisting.h)
 };
 
 /// What the law returns: the force on body i and the history for the next step.

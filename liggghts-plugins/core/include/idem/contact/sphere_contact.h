@@ -17,11 +17,13 @@ struct BodyState {
   double mass = 0.0;
 };
 
-/// A contact ready for a law: kinematics plus the lever arms (contact point - centre).
+/// A contact ready for a law: kinematics plus the lever arms (contact point - centre) and the
+/// area of the overlap polygon where the geometry knows one (0: a point-like contact).
 struct Contact {
   ContactKinematics kinematics;
   Vec3 leverI = Vec3::Zero();
   Vec3 leverJ = Vec3::Zero();
+  double patchArea = 0.0;
 };
 
 /// Sphere i against sphere j; nothing when they do not overlap. The contact point is the
@@ -42,6 +44,7 @@ inline std::optional<Contact> sphereSphereContact(const BodyState& i, double rad
   c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
+  k.twistRate = (i.angularVelocity - j.angularVelocity).dot(k.normal);
   k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
   k.effectiveMass = effectiveMass(i.mass, j.mass);
   return c;
