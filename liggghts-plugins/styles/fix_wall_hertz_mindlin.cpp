@@ -93,6 +93,16 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       if (primitive_ == Primitive::ZCylinder) fail("servo applies to planes only");
       ++iarg;
       parseServo(narg, arg, iarg);
+    } else if (!strcmp(key, "dashpot") && strcmp(style, "fix wall/polyhedron") == 0) {
+      // a polyhedral wall's own keyword (its corner springs), kept here with the others
+      if (iarg + 1 >= narg) fail("keyword dashpot needs effective or corners");
+      if (!strcmp(arg[iarg + 1], "effective"))
+        cornerDashpot_ = false;
+      else if (!strcmp(arg[iarg + 1], "corners"))
+        cornerDashpot_ = true;
+      else
+        fail(std::string("dashpot '") + arg[iarg + 1] + "' is not accepted; use effective or corners");
+      iarg += 2;
     } else if (!strcmp(key, "permeable")) {
       if (iarg + 1 >= narg) fail("keyword permeable needs an OPENING (a length) or 'sealed'");
       setOpening(arg[iarg + 1], (std::string(style) + ": permeable").c_str());
@@ -100,6 +110,7 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     } else {
       fail(std::string("unknown keyword '") + key +
            "'; accepted: material, velocity, side, servo, permeable, " +
+           (strcmp(style, "fix wall/polyhedron") ? "" : "dashpot effective|corners, ") +
            idem::liggghts::HertzMindlinOptions::keywordList());
     }
   }

@@ -53,6 +53,8 @@ class FixWallHertzMindlin : public Fix {
   bool inside() const { return inside_; }
   /// Whether the law needs the contact's patch area (twisting_friction patch).
   bool wantsPatchArea() const { return options_.twisting != idem::contact::TwistingModel::Off; }
+  /// fix wall/polyhedron's `dashpot corners`: each corner spring has its own dashpot.
+  bool cornerDashpot() const { return cornerDashpot_; }
 
  private:
   void parseServo(int narg, char** arg, int& iarg);
@@ -63,6 +65,7 @@ class FixWallHertzMindlin : public Fix {
   double position_ = 0.0;            // plane coordinate, or cylinder radius
   double axis_[2] = {0.0, 0.0};      // cylinder axis (x, y)
   bool inside_ = true;               // cylinder side the particles are on
+  bool cornerDashpot_ = false;       // wall/polyhedron: dashpot corners
   int materialType_ = 1;
   idem::contact::Vec3 velocity_ = idem::contact::Vec3::Zero();
   // servo: axial velocity = gain (F_axis - target), |.| <= vmax (planes only)

@@ -1,5 +1,6 @@
 #include "fix_wall_polyhedron.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "atom.h"
@@ -50,13 +51,19 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
     result = np::planeSpringContact(body, np::PlaneWall{point, normal});
   }
   if (!result.colliding()) return false;
-  // The twisting patch: the particle's cross-section with the plane (only when asked for).
-  if (wantsPatchArea() && primitive() != Primitive::ZCylinder)
-    result.contactArea = np::planeContact(body, np::PlaneWall{point, normal}).contactArea;
   const BodyState state{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
   const auto c = np::makeWallContact(result, state, shapes_->equivalentDiameter(i), wallVelocity());
   if (!c) return false;
   contact = *c;
+  // The twisting patch: the particle's cross-section with the plane (only when asked for).
+  if (wantsPatchArea() && primitive() != Primitive::ZCylinder)
+    contact.patchArea = np::planeContact(body, np::PlaneWall{point, normal}).contactArea;
+  if (cornerDashpot() && primitive() != Primitive::ZCylinder) {
+    // each corner's dashpot of eq. 7 with its own stiffness K d_k^{1/2}: their sum over the
+    // law's K s^{1/2} (a second pass over the vertices, only when asked for)
+    const np::VertexSpringSum springs = np::vertexSpringSum(body, np::PlaneWall{point, normal});
+    contact.kinematics.dashpotStiffnessRatio = springs.rootDepthSum / std::sqrt(springs.effectiveDepth);
+  }
   return true;
 }
 

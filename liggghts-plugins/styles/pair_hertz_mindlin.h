@@ -54,6 +54,8 @@ class PairHertzMindlin : public Pair {
   virtual int geometryHistorySize() const { return 0; }
   /// Doubles of the law's part of a contact record (first in the record).
   int lawRecordSize() const { return idem::contact::lawRecordSize(options_.twisting); }
+  /// Whether the law needs the contact's patch area (twisting_friction patch).
+  bool wantsPatchArea() const { return options_.twisting != idem::contact::TwistingModel::Off; }
   virtual void initGeometry() {}
   /// Contact of atoms a and b (a has the lower tag) whose bounding spheres overlap; false if
   /// the bodies do not touch. `geometryHistory` (geometryHistorySize() doubles, or nullptr).

@@ -9,6 +9,7 @@
 #include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
+#include "idem/narrowphase/contact_patch.h"
 #include "idem/narrowphase/sphere_polyhedron.h"
 #include "modify.h"
 
@@ -57,10 +58,14 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     return bi;
   };
   np::ContactResult result;
+  double patchArea = 0.0;  // a sphere's contact: the Hertz circle
   if (polyA && polyB) {
     np::SeparationCache cache = np::SeparationCache::fromArray(geometryHistory);
-    result = np::collide(body(a), body(b), narrowPhase_, cache);
+    const np::Body bodyA = body(a), bodyB = body(b);
+    result = np::collide(bodyA, bodyB, narrowPhase_, cache);
     cache.toArray(geometryHistory);
+    if (result.colliding() && wantsPatchArea())
+      patchArea = np::overlapPatchArea(bodyA, bodyB, result.contactPoint, result.normal);
   } else {
     // A sphere against a polyhedron, either method: the exact closest point
     // (sphere_polyhedron.h, the sphere as body i); here a is body i.
@@ -84,5 +89,6 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
   const auto c = np::makeContact(result, stateA, diameter(a, polyA), stateB, diameter(b, polyB));
   if (!c) return false;
   contact = *c;
+  contact.patchArea = patchArea;
   return true;
 }

@@ -20,7 +20,7 @@ run() {  # run NP INPUT OUT SHAPE [FROM]
       -var FROM "${5:-1}" -var HALF "${HALF:-0}" -var SPLITX "${SPLITX:-0}" -log none > "$3.$2.${5:-x}.out" 2>&1
 }
 differ() { /usr/bin/python3 "$here/compare.py" "$1" "$2"; }  # prints dx dv domega, or "atoms differ"
-for shape in sphere polyhedron; do
+for shape in sphere polyhedron twisting; do
   for np in 1 2; do
     out="${shape}_np$np"
     run "$np" in.first "$out" "$shape" || { tail "$out".in.first.x.out; echo "FAIL $out: first part did not run"; exit 1; }
@@ -44,7 +44,7 @@ done
 # maxsize_restart(): before 2026-12-13 contacthistory/idem returned its rank-local maximum, and
 # reading such a file overran the rows (stopped with "holds 10 history values per contact",
 # or worse). The restarted run must again end where the uninterrupted one does.
-for shape in sphere polyhedron; do
+for shape in sphere polyhedron twisting; do
   out="${shape}_half_np2"
   HALF=1 run 2 in.first "$out" "$shape" || { tail "$out".in.first.x.out; echo "FAIL $out: first part did not run"; exit 1; }
   grep -q "2 by 1 by 1 MPI processor grid" "$out.in.first.x.out"
@@ -62,7 +62,7 @@ done
 # spheres then end ~1e-6 m elsewhere: seen with the partner records left out). The canonical
 # pair order makes 1 and 2 ranks compute the same bits, so the run ends exactly where the
 # uninterrupted 1-rank run does.
-for shape in sphere polyhedron; do
+for shape in sphere polyhedron twisting; do
   out="${shape}_np1"
   SPLITX=1 run 2 in.second "$out" "$shape" 1 || { tail "$out".in.second.1.out; echo "FAIL $out: restart on 2 ranks did not run"; exit 1; }
   grep -q "2 by 1 by 1 MPI processor grid" "$out.in.second.1.out"

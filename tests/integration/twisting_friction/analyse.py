@@ -89,7 +89,7 @@ for name in ("slope_wall_patch", "slope_wall_off", "slope_grain_patch", "slope_g
         check(shift > 1e3 * at_rest[0] and angle > 1e3 * at_rest[1],
               text + " (control: creeps, > 1000 times the above)")
     else:
-        print("info " + text + " (grain-grain: measured, not checked)")
+        print("info " + text + " (measured, not checked)")
 a, b = motion("slope_wall_patch"), motion("slope_wall_patch_np2")
 check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
       f"slope_wall_patch: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")

@@ -135,10 +135,12 @@ struct NormalForce {
   double total;      ///< F_n
 };
 inline NormalForce normalForce(double overlap, double overlapRate, double equivalentRadius,
-                               double effectiveMass, const PairParameters& p) {
+                               double effectiveMass, const PairParameters& p,
+                               double dashpotStiffnessRatio = 1.0) {
   const double kn = 4.0 / 3.0 * p.reducedModulus * std::sqrt(equivalentRadius * overlap);
   const double elastic = kn * overlap;
-  double total = elastic + kSqrt5 * p.dampingRatio * std::sqrt(effectiveMass * kn) * overlapRate;
+  double total = elastic + kSqrt5 * p.dampingRatio *
+                               std::sqrt(effectiveMass * kn * dashpotStiffnessRatio) * overlapRate;
   if (p.limitForce && total < 0.0) total = 0.0;
   return {kn, elastic, total};
 }
@@ -188,7 +190,8 @@ struct NormalPart {
 };
 NormalPart normalPart(const ContactKinematics& k, const PairParameters& p, ContactForce& out) {
   const double vn = k.relativeVelocity.dot(k.normal);
-  const NormalForce hertz = normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p);
+  const NormalForce hertz =
+      normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p, k.dashpotStiffnessRatio);
   out.normalForceMagnitude = hertz.total;
   out.normalForce = hertz.total * k.normal;
   return {vn, hertz};

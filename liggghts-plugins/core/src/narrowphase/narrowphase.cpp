@@ -29,7 +29,6 @@ std::optional<contact::Contact> makeContact(const ContactResult& result,
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
   k.twistRate = (i.angularVelocity - j.angularVelocity).dot(k.normal);
-  c.patchArea = result.contactArea;
   k.equivalentRadius = contact::equivalentRadius(diameterI, diameterJ);  // eq. 10
   k.effectiveMass = contact::effectiveMass(i.mass, j.mass);              // eq. 9
   return c;

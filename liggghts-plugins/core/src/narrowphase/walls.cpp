@@ -147,7 +147,9 @@ VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall) {
     sum.deepestDepth = std::max(sum.deepestDepth, -(centreHeight + n.dot((arm + p) - p)));
     const double depth = -(centreHeight + n.dot(arm));  // relative to the centre: size-scale rounding
     if (!(depth > 0.0)) continue;
-    const double w = depth * std::sqrt(depth);
+    const double root = std::sqrt(depth);
+    const double w = depth * root;
+    sum.rootDepthSum += root;
     weight += w;
     weighted += w * arm;
     ++sum.vertices;

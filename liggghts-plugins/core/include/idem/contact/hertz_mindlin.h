@@ -138,6 +138,11 @@ struct ContactKinematics {
   double equivalentRadius = 0.0;      ///< R*, eq. 10
   double effectiveMass = 0.0;         ///< m*, eq. 9
   double twistRate = 0.0;             ///< (omega_i - omega_j) . normal (twisting.h)
+  /// The normal dashpot's stiffness over the Hertz k_n of `overlap` (eq. 7 uses k_n: 1). A
+  /// contact made of several Hertz springs in parallel (fix wall/polyhedron's corners,
+  /// `dashpot corners`) passes the sum of their stiffnesses over k_n, so that each spring has
+  /// its own dashpot of eq. 7.
+  double dashpotStiffnessRatio = 1.0;
 };
 
 /// What the law returns: the force on body i and the history for the next step.

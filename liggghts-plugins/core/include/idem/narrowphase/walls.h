@@ -51,6 +51,8 @@ struct VertexSpringSum {
   /// Depth of the deepest vertex, from the world-frame vertex as planeContact computes it (its
   /// status decides whether the wall acts at all).
   double deepestDepth = 0.0;
+  /// sum_k d_k^{1/2}: the corners' Hertz stiffnesses K d_k^{1/2} summed, over K (their dashpots).
+  double rootDepthSum = 0.0;
 };
 VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall);
 

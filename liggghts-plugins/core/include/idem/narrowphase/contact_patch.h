@@ -1,0 +1,22 @@
+// The contact patch of two overlapping convex polyhedra, for the twisting friction of a contact
+// (idem/contact/twisting.h): the area over which the contact resists a relative spin.
+//
+// Each body's part beyond the overlap's mid-plane (the plane through the contact point normal to
+// the contact normal) is cut by that plane; the patch area is the smaller of the two sections:
+// the face of a cube on a larger face, the sliver of an edge on a face, a small triangle for a
+// corner, 0 at touching. Unlike the clipped polygon of the contact point (contact_manifold.h),
+// which exists only while the features are aligned within the feature angle, both sections
+// change continuously with the poses, so the twisting limit has no jump when a face contact
+// tilts into a vertex contact (with such a jump, rounding differences between 1 and 2 MPI ranks
+// grew from 1e-17 to 1e-6 m in 500 steps of a settled bed).
+#pragma once
+
+#include "idem/narrowphase/types.h"
+
+namespace idem::narrowphase {
+
+/// min(area of i's section beyond the mid-plane, area of j's): `point` on the mid-plane, `normal`
+/// from j to i (ContactResult's contactPoint and normal).
+double overlapPatchArea(const Body& i, const Body& j, const Vec3& point, const Vec3& normal);
+
+}  // namespace idem::narrowphase
