@@ -8,7 +8,7 @@
 #   4 K d^{3/2} + sqrt 5 eta sqrt(m K) 4^{1/6} d^{1/4} d', i.e. a Hertz contact of stiffness 4K
 #   whose damping ratio is eta 4^{-1/3}: e = e_H(eta 4^{-1/3}) = 0.483, not 0.3. Expected values
 #   from an independent RK4 solution of X'' = -X^{3/2} - sqrt 5 eta' X^{1/4} X' (restitution =
-#   the exit speed), with eta = -ln e / sqrt(pi^2 + ln^2 e) (eq. 13).
+#   the exit speed; validation/contact/analyse.py's), with eta = -ln e / sqrt(pi^2 + ln^2 e) (eq. 13).
 # * Wall with `dashpot corners`: each corner its own dashpot of eq. 7 (the dashpot's stiffness is
 #   the corners' 4 K d^{1/2}): e = e_H(eta) = 0.3 again.
 # * Spheres of the cube's equivalent diameter (hertz/mindlin, wall/hertz/mindlin): 0.3 for both.
@@ -27,27 +27,20 @@ run() {  # run NP KIND DASHPOT
 }
 poly="$(run 1 polyhedron effective)"; poly2="$(run 2 polyhedron effective)"; sphere="$(run 1 sphere -)"
 corners="$(run 1 polyhedron corners)"; corners2="$(run 2 polyhedron corners)"
-/usr/bin/python3 - "$poly" "$poly2" "$sphere" "$corners" "$corners2" <<'PY'
-import math, sys
-def e_hertz(eta):
-    c, h, x, v = math.sqrt(5.0) * eta, 1e-4, 0.0, 1.0
-    acc = lambda x, v: 0.0 if x <= 0 else -x ** 1.5 - c * x ** 0.25 * v
-    for step in range(10 ** 7):
-        k1x, k1v = v, acc(x, v)
-        k2x, k2v = v + h / 2 * k1v, acc(x + h / 2 * k1x, v + h / 2 * k1v)
-        k3x, k3v = v + h / 2 * k2v, acc(x + h / 2 * k2x, v + h / 2 * k2v)
-        k4x, k4v = v + h * k3v, acc(x + h * k3x, v + h * k3v)
-        xn, vn = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x), v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        if step and xn <= 0:
-            return -(v + x / (x - xn) * (vn - v))
-        x, v = xn, vn
-eta = -math.log(0.3) / math.sqrt(math.pi ** 2 + math.log(0.3) ** 2)
+/usr/bin/python3 - "$here/../../../validation/contact/analyse.py" "$poly" "$poly2" "$sphere" "$corners" "$corners2" <<'PY'
+import importlib.util, math, sys
+# the damped Hertz impact (RK4 of X'' = -X^1.5 - sqrt 5 eta X^0.25 X') and eq. 13 of validation/contact
+spec = importlib.util.spec_from_file_location("contact_analyse", sys.argv[1])
+contact = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(contact)
+e_hertz = contact.damped_hertz_restitution
+eta = contact.tsuji_eta(0.3)
 v0, fails = 0.5, 0
 def check(ok, text):
     global fails
     print(("ok   " if ok else "FAIL ") + text); fails += not ok
 (pw, p2, p3), (qw, q2, q3), (sw, s2, s3), (cw, c2, c3), (dw, d2, d3) = [
-    [float(x) for x in a.split()] for a in sys.argv[1:6]]
+    [float(x) for x in a.split()] for a in sys.argv[2:7]]
 want4 = e_hertz(eta * 4 ** (-1 / 3))
 want1 = e_hertz(eta)
 check(abs(pw / v0 - want4) < 1e-3, f"cube face-first on the plane: e = {pw / v0:.5f} against e_H(eta 4^-1/3) = {want4:.5f} (4 corner springs)")
