@@ -7,6 +7,7 @@
 #include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
+#include "idem/narrowphase/contact_patch.h"
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/particle_size.h"
@@ -57,7 +58,7 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
   contact = *c;
   // The twisting patch: the particle's cross-section with the plane (only when asked for).
   if (wantsPatchArea() && primitive() != Primitive::ZCylinder)
-    contact.patchArea = np::planeContact(body, np::PlaneWall{point, normal}).contactArea;
+    contact.patchArea = np::sectionArea(body, point, normal);
   if (cornerDashpot() && primitive() != Primitive::ZCylinder) {
     // each corner's dashpot of eq. 7 with its own stiffness K d_k^{1/2}: their sum over the
     // law's K s^{1/2} (a second pass over the vertices, only when asked for)

@@ -7,9 +7,7 @@
 #include "idem/narrowphase/contact_manifold.h"
 
 namespace idem::narrowphase {
-namespace {
 
-/// Area of body b's section by the plane through p normal to n, from b's side n . (x - p) < 0.
 double sectionArea(const Body& b, const Vec3& p, const Vec3& n) {
   const Mat3 R = rotationOf(b);
   const std::vector<Vec3> section = crossSection(b, R, p, n, supportIndexWorld(b, R, -n));
@@ -18,8 +16,6 @@ double sectionArea(const Body& b, const Vec3& p, const Vec3& n) {
   polygonCentroid(section, area);
   return area;
 }
-
-}  // namespace
 
 double overlapPatchArea(const Body& i, const Body& j, const Vec3& point, const Vec3& normal) {
   // i lies on the +normal side: its penetrating part is below the mid-plane; j's above it

@@ -15,6 +15,10 @@
 
 namespace idem::narrowphase {
 
+/// Area of body b's section by the plane through p normal to n, cut from b's side n . (x - p) < 0
+/// (against a wall plane with n into the particles' side: the face of the penetrating part).
+double sectionArea(const Body& b, const Vec3& p, const Vec3& n);
+
 /// min(area of i's section beyond the mid-plane, area of j's): `point` on the mid-plane, `normal`
 /// from j to i (ContactResult's contactPoint and normal).
 double overlapPatchArea(const Body& i, const Body& j, const Vec3& point, const Vec3& normal);
