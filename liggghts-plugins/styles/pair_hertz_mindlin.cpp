@@ -132,9 +132,12 @@ void PairHertzMindlin::init_style() {
   // with whichever atom migrates (LIGGGHTS moves atoms between ranks in many commands).
   history_->setOneRecordPerPair(comm->nprocs == 1);
   if (history_->historySize() != lawRecordSize() + geometryHistorySize()) {
-    const std::string msg = std::string(styleName()) +
-                            ": the contact history of an earlier pair style is still defined; "
-                            "use 'clear' before changing pair styles";
+    const std::string msg = std::string(styleName()) + ": the contact history fix " + kHistoryFixId +
+                            " holds " + std::to_string(history_->historySize()) +
+                            " values per contact, this style needs " +
+                            std::to_string(lawRecordSize() + geometryHistorySize()) +
+                            " (twisting_friction patch adds one): an earlier pair style's history "
+                            "is still defined; use 'clear' before changing pair styles";
     error->all(FLERR, msg.c_str());
   }
   materials_.read(lmp, styleName(), options_);
