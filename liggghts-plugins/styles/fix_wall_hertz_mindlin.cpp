@@ -94,6 +94,16 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       if (primitive_ == Primitive::ZCylinder) fail("servo applies to planes only");
       ++iarg;
       parseServo(narg, arg, iarg);
+    } else if (!strcmp(key, "dashpot") && strcmp(style, "fix wall/polyhedron") == 0) {
+      // a polyhedral wall's own keyword (its corner springs), kept here with the others
+      if (iarg + 1 >= narg) fail("keyword dashpot needs effective or corners");
+      if (!strcmp(arg[iarg + 1], "effective"))
+        cornerDashpot_ = false;
+      else if (!strcmp(arg[iarg + 1], "corners"))
+        cornerDashpot_ = true;
+      else
+        fail(std::string("dashpot '") + arg[iarg + 1] + "' is not accepted; use effective or corners");
+      iarg += 2;
     } else if (!strcmp(key, "permeable")) {
       if (iarg + 1 >= narg) fail("keyword permeable needs an OPENING (a length) or 'sealed'");
       setOpening(arg[iarg + 1], (std::string(style) + ": permeable").c_str());
@@ -101,6 +111,7 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     } else {
       fail(std::string("unknown keyword '") + key +
            "'; accepted: material, velocity, side, servo, permeable, " +
+           (strcmp(style, "fix wall/polyhedron") ? "" : "dashpot effective|corners, ") +
            idem::liggghts::HertzMindlinOptions::keywordList());
     }
   }
@@ -187,7 +198,7 @@ void FixWallHertzMindlin::post_create() {
   // constructor: Modify::add_fix must not be re-entered while it constructs this fix.
   const std::string historyId = std::string(id) + "_history";
   if (modify->find_fix(historyId.c_str()) < 0) {
-    const std::string size = std::to_string(TangentialHistory::kSize);
+    const std::string size = std::to_string(idem::contact::lawRecordSize(options_.twisting));
     // one wall: at most one contact per atom
     char* fixarg[6] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
                        const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str()),
@@ -298,7 +309,7 @@ bool FixWallHertzMindlin::touching(int i, idem::contact::Contact& contact) {
 void FixWallHertzMindlin::zeroRecord(int i, long& record) {
   if (record == kAbsent) return;
   if (record == kUnknown) record = history_->recordIndex(i, 0, false);
-  if (record >= 0) std::fill_n(history_->values(record), TangentialHistory::kSize, 0.0);
+  if (record >= 0) std::fill_n(history_->values(record), history_->historySize(), 0.0);
   record = kAbsent;
 }
 
@@ -329,12 +340,13 @@ void FixWallHertzMindlin::post_force(int) {
     else
       history_->markVisited(record);
     double* values = history_->values(record);
-    const auto result = idem::contact::contactLaw(options_.tangential, contact.kinematics,
-                                                  materials_.pair(type[i], materialType_), values,
-                                                  dt, !update->setupflag);
-    result.history.toArray(values);
+    double twisting = 0.0;
+    const auto result = idem::contact::contactStep(
+        options_.tangential, options_.twisting, contact.kinematics, contact.patchArea,
+        materials_.pair(type[i], materialType_), values, dt, !update->setupflag, twisting);
     const Vec3 force = result.normalForce + result.tangentialForce;
-    const Vec3 moment = contact.leverI.cross(force);  // whole force: see pair hertz/mindlin
+    // whole force (see pair hertz/mindlin) and the twisting couple
+    const Vec3 moment = contact.leverI.cross(force) + twisting * contact.kinematics.normal;
     for (int d = 0; d < 3; ++d) {
       f[i][d] += force[d];
       torque[i][d] += moment[d];

@@ -1,11 +1,13 @@
 #include "fix_wall_polyhedron.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "atom.h"
 #include "eigen_adapters.h"
 #include "error.h"
 #include "fix_polyhedron_shapes.h"
+#include "idem/narrowphase/contact_patch.h"
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/particle_size.h"
@@ -54,6 +56,15 @@ bool FixWallPolyhedron::contactOf(int i, const Vec3& point, const Vec3& normal,
   const auto c = np::makeWallContact(result, state, shapes_->equivalentDiameter(i), wallVelocity());
   if (!c) return false;
   contact = *c;
+  // The twisting patch: the particle's cross-section with the plane (only when asked for).
+  if (wantsPatchArea() && primitive() != Primitive::ZCylinder)
+    contact.patchArea = np::sectionArea(body, point, normal);
+  if (cornerDashpot() && primitive() != Primitive::ZCylinder) {
+    // each corner's dashpot of eq. 7 with its own stiffness K d_k^{1/2}: their sum over the
+    // law's K s^{1/2} (a second pass over the vertices, only when asked for)
+    const np::VertexSpringSum springs = np::vertexSpringSum(body, np::PlaneWall{point, normal});
+    contact.kinematics.dashpotStiffnessRatio = springs.rootDepthSum / std::sqrt(springs.effectiveDepth);
+  }
   return true;
 }
 
