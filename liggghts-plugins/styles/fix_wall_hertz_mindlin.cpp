@@ -13,6 +13,8 @@
 #include "fix_contact_history_idem.h"
 #include "force.h"
 #include "group.h"
+#include "mesh_wall_triangles.h"
+#include "neighbor.h"
 #include "idem/contact/sphere_contact.h"
 #include "modify.h"
 #include "update.h"
@@ -25,7 +27,8 @@ using idem::contact::TangentialHistory;
 using idem::contact::Vec3;
 
 namespace {
-constexpr const char* kPrimitives = "xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY";
+constexpr const char* kPrimitives =
+    "xplane X, yplane Y, zplane Z, zcylinder RADIUS CX CY, mesh n_meshes N meshes ID1 .. IDN";
 }  // namespace
 
 FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
@@ -57,6 +60,9 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     axis_[0] = number("RADIUS CX CY");
     axis_[1] = number("RADIUS CX CY");
     if (!(position_ > 0.0)) fail("zcylinder RADIUS must be > 0");
+  } else if (!strcmp(prim, "mesh")) {
+    primitive_ = Primitive::Mesh;
+    mesh_ = std::make_unique<MeshWallTriangles>(lmp, style, narg, arg, iarg);
   } else {
     fail(std::string("unknown wall primitive '") + prim + "'; accepted: " + kPrimitives);
   }
@@ -67,6 +73,11 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       continue;
     }
     const char* key = arg[iarg];
+    if (primitive_ == Primitive::Mesh &&
+        (!strcmp(key, "material") || !strcmp(key, "velocity") || !strcmp(key, "servo") ||
+         !strcmp(key, "permeable") || !strcmp(key, "side")))
+      fail(std::string("keyword ") + key + " does not apply to a mesh wall (its material is the "
+           "type of its fix mesh/surface, its motion that of fix move/mesh)");
     if (!strcmp(key, "material")) {
       if (iarg + 1 >= narg) fail("keyword material needs an atom type");
       materialType_ = force->inumeric(FLERR, arg[iarg + 1]);
@@ -111,6 +122,8 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
   extvector = 1;
 
 }
+
+FixWallHertzMindlin::~FixWallHertzMindlin() = default;
 
 void FixWallHertzMindlin::parseServo(int narg, char** arg, int& iarg) {
   // servo force F gain G vmax V
@@ -164,7 +177,8 @@ void FixWallHertzMindlin::setOpening(const char* value, const char* context) {
     const std::string msg = std::string(context) + ": " + what;
     error->all(FLERR, msg.c_str());
   };
-  if (primitive_ == Primitive::ZCylinder) fail("applies to planes only");
+  if (primitive_ == Primitive::ZCylinder || primitive_ == Primitive::Mesh)
+    fail("applies to planes only");
   const bool sealed = !strcmp(value, "sealed");
   opening_ = sealed ? -1.0 : force->numeric(FLERR, value);
   if (!sealed && !(opening_ > 0.0)) fail("OPENING must be > 0");
@@ -187,13 +201,14 @@ void FixWallHertzMindlin::post_create() {
   const std::string historyId = std::string(id) + "_history";
   if (modify->find_fix(historyId.c_str()) < 0) {
     const std::string size = std::to_string(TangentialHistory::kSize);
-    // one wall: at most one contact per atom
+    // a primitive: at most one contact per atom; a mesh: a few facets, edges, corners
     char* fixarg[6] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
                        const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str()),
-                       const_cast<char*>("capacity"), const_cast<char*>("1")};
+                       const_cast<char*>("capacity"), const_cast<char*>(mesh_ ? "4" : "1")};
     modify->add_fix(6, fixarg);
   }
   history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(historyId.c_str())]);
+  if (mesh_) mesh_->createNeighbourLists(igroup);
 }
 
 void FixWallHertzMindlin::pre_delete(bool) {
@@ -212,7 +227,10 @@ void FixWallHertzMindlin::init() {
   initGeometry();
 }
 
-void FixWallHertzMindlin::setup(int vflag) { post_force(vflag); }
+void FixWallHertzMindlin::setup(int vflag) {
+  if (mesh_) mesh_->check(atom->radius, atom->mask, groupbit, atom->nlocal);
+  post_force(vflag);
+}
 
 void FixWallHertzMindlin::initial_integrate(int) {
   if (servo_) {
@@ -260,6 +278,10 @@ void FixWallHertzMindlin::post_force(int) {
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
   localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
+  if (mesh_) {
+    meshPostForce();
+    return;
+  }
 
   const bool plane = primitive_ != Primitive::ZCylinder;
   const int planeAxis = plane ? axis() : 0;
@@ -305,3 +327,63 @@ double FixWallHertzMindlin::compute_vector(int n) {
 }
 
 // ---------------------------------------------------------------------------------------
+
+// --- mesh walls ----------------------------------------------------------------------------
+
+void FixWallHertzMindlin::meshContacts(int i, std::vector<MeshContact>& out) {
+  const BodyState body{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
+  for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k) {
+    const auto& cand = mesh_->candidate(k);
+    const auto frame = idem::narrowphase::sphereTriangleFrame(body.position, atom->radius[i],
+                                                              mesh_->triangle(cand));
+    if (!frame) continue;
+    const auto c = idem::contact::sphereWallContact(body, atom->radius[i], frame->point,
+                                                    frame->normal,
+                                                    mesh_->velocityAt(cand, frame->point));
+    if (!c) continue;
+    out.push_back(MeshContact{*c, mesh_->materialType(cand), mesh_->key(cand), {}});
+  }
+}
+
+double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
+  if (double* record = history_->find(i, c.key, false)) return record;
+  double* record = history_->find(i, c.key, true);
+  for (int member : c.members)  // the facet's record, kept last step under another triangle
+    if (member != c.key)
+      if (const double* old = history_->find(i, member, false)) {
+        std::copy(old, old + history_->historySize(), record);
+        break;
+      }
+  return record;
+}
+
+void FixWallHertzMindlin::meshPostForce() {
+  double** f = atom->f;
+  double** torque = atom->torque;
+  const int* type = atom->type;
+  const int* mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  if (neighbor->ago == 0) mesh_->check(atom->radius, mask, groupbit, nlocal);
+  mesh_->update(nlocal);
+  history_->beginSweep();
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit) || mesh_->firstCandidate(i) == mesh_->lastCandidate(i)) continue;
+    meshContacts_.clear();
+    meshContacts(i, meshContacts_);
+    for (const MeshContact& c : meshContacts_) {
+      double* record = meshRecord(i, c);
+      const auto result = idem::contact::contactLaw(options_.tangential, c.contact.kinematics,
+                                                    materials_.pair(type[i], c.materialType),
+                                                    record, update->dt, !update->setupflag);
+      result.history.toArray(record);
+      const Vec3 force = result.normalForce + result.tangentialForce;
+      const Vec3 moment = c.contact.leverI.cross(force);
+      for (int d = 0; d < 3; ++d) {
+        f[i][d] += force[d];
+        torque[i][d] += moment[d];
+        localForce_[d] -= force[d];
+      }
+    }
+  }
+  history_->endSweep();
+}

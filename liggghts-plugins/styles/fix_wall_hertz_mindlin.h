@@ -5,8 +5,12 @@
 #ifndef LMP_FIX_WALL_HERTZ_MINDLIN_H
 #define LMP_FIX_WALL_HERTZ_MINDLIN_H
 
+#include <memory>
+#include <vector>
+
 #include "fix.h"
 #include "hertz_mindlin_materials.h"
+#include "mesh_wall_triangles.h"
 #include "idem/contact/hertz_mindlin.h"
 #include "idem/contact/sphere_contact.h"
 
@@ -14,15 +18,19 @@ namespace LAMMPS_NS {
 
 class FixContactHistoryIdem;
 
+
 /// fix wall/hertz/mindlin: the Hertz–Mindlin–Deresiewicz law of pair hertz/mindlin between
 /// spheres and one rigid wall primitive (xplane, yplane, zplane, zcylinder inside/outside)
 /// with its own material type, and a prescribed velocity or a servo to a target force; a plane
-/// can be a size-selective filter (permeable to particles not larger than an opening).
+/// can be a size-selective filter (permeable to particles not larger than an opening). Or the
+/// triangles of LIGGGHTS `fix mesh/surface` meshes (`mesh n_meshes N meshes ID ...`, as stock
+/// fix wall/gran), moved by fix move/mesh.
 /// The geometry layer is virtual (contactOf, particleSize): fix wall/polyhedron derives.
 /// Reference page: docs/fix_wall_hertz_mindlin.md.
 class FixWallHertzMindlin : public Fix {
  public:
   FixWallHertzMindlin(class LAMMPS*, int, char**);
+  ~FixWallHertzMindlin() override;
   void post_create() override;
   void pre_delete(bool) override;
   int setmask() override;
@@ -34,7 +42,16 @@ class FixWallHertzMindlin : public Fix {
   int modify_param(int, char**) override;
 
  protected:
-  enum class Primitive { XPlane, YPlane, ZPlane, ZCylinder };
+  enum class Primitive { XPlane, YPlane, ZPlane, ZCylinder, Mesh };
+  /// One contact of an atom with a mesh wall: the kinematics, the material type of the mesh,
+  /// the history key (a triangle's) and the keys under which the contact's record may have
+  /// been kept last step (the other triangles of a merged flat facet).
+  struct MeshContact {
+    idem::contact::Contact contact;
+    int materialType = 1;
+    int key = 0;
+    std::vector<int> members;
+  };
   virtual const char* styleName() const { return "fix wall/hertz/mindlin"; }
   virtual void initGeometry() {}
   /// Contact of local atom i with the wall, whose surface point closest to the centre and
@@ -43,6 +60,9 @@ class FixWallHertzMindlin : public Fix {
                          idem::contact::Contact& contact);
   /// Size compared with the opening of a permeable wall: the diameter of a sphere.
   virtual double particleSize(int i) const;
+  /// The contacts of local atom i with the mesh triangles it may touch (mesh() candidates).
+  virtual void meshContacts(int i, std::vector<MeshContact>& out);
+  const MeshWallTriangles& mesh() const { return *mesh_; }
   /// Closest wall point and normal towards the particle, for centre x.
   bool wallFrame(const idem::contact::Vec3& x, idem::contact::Vec3& point,
                  idem::contact::Vec3& normal) const;
@@ -56,6 +76,9 @@ class FixWallHertzMindlin : public Fix {
   void parseServo(int narg, char** arg, int& iarg);
   void setOpening(const char* value, const char* context);
   int axis() const;  // 0, 1, 2 for x/y/zplane
+  void meshPostForce();
+  /// The history record of a mesh contact: under its key, else taken over from a member's.
+  double* meshRecord(int i, const MeshContact& c);
 
   Primitive primitive_ = Primitive::ZPlane;
   double position_ = 0.0;            // plane coordinate, or cylinder radius
@@ -72,6 +95,8 @@ class FixWallHertzMindlin : public Fix {
   idem::liggghts::HertzMindlinOptions options_;
   idem::liggghts::HertzMindlinMaterials materials_;
   FixContactHistoryIdem* history_ = nullptr;
+  std::unique_ptr<MeshWallTriangles> mesh_;  // Primitive::Mesh only
+  std::vector<MeshContact> meshContacts_;    // per atom, reused
   double localForce_[3] = {0.0, 0.0, 0.0};
   double globalForce_[3] = {0.0, 0.0, 0.0};
   bigint reducedStep_ = -1;

@@ -1,5 +1,6 @@
 #include "fix_wall_polyhedron.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "atom.h"
@@ -9,6 +10,7 @@
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/particle_size.h"
+#include "mesh_wall_triangles.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -64,4 +66,55 @@ double FixWallPolyhedron::particleSize(int i) const {
     templateSieve_.assign(shapes_->templateCount(), -1.0);
   if (templateSieve_[t] < 0.0) templateSieve_[t] = idem::shape::squareSieveSize(shapes_->unitShape(t));
   return templateSieve_[t] * shapes_->equivalentDiameter(i);
+}
+
+void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
+  if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::meshContacts(i, out);
+  np::Body body;
+  body.shape = &shapes_->scaledShape(i);
+  const double* q = shapes_->quaternion(i);
+  body.pose.position = toVec3(atom->x[i]);
+  body.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
+  const np::Mat3 R = np::rotationOf(body);
+  const BodyState state{body.pose.position, toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
+  const double L = shapes_->equivalentDiameter(i);
+  auto add = [&](const np::ContactResult& r, int k, std::vector<int> members) {
+    const auto& cand = mesh().candidate(k);
+    const auto c = np::makeWallContact(r, state, L, mesh().velocityAt(cand, r.contactPoint));
+    if (c) out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand), std::move(members)});
+  };
+  const np::Tolerances tolerances;
+  const double sameDirection = std::cos(tolerances.featureAngle);
+  for (Facet& f : facets_) f.parts.clear(), f.candidates.clear();
+  int nFacets = 0;
+  for (int k = mesh().firstCandidate(i); k < mesh().lastCandidate(i); ++k) {
+    const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
+    if (np::reachesActiveFeature(body, t)) {
+      if (const auto feature = np::triangleFeatureContact(body, R, t, tolerances)) {
+        if (feature->colliding()) add(*feature, k, {});
+        continue;
+      }
+    }
+    np::SpringPart part = np::triangleSprings(body, R, t);
+    if (part.vertices == 0) continue;
+    int g = 0;  // the facet of this plane, else a new one
+    while (g < nFacets && !(facets_[g].parts[0].normal.dot(part.normal) > sameDirection &&
+                            std::abs(part.normal.dot(part.planePoint - facets_[g].parts[0].planePoint)) < 1e-3 * L))
+      ++g;
+    if (g == nFacets && ++nFacets > static_cast<int>(facets_.size())) facets_.emplace_back();
+    facets_[g].parts.push_back(part);
+    facets_[g].candidates.push_back(k);
+  }
+  for (int g = 0; g < nFacets; ++g) {
+    const Facet& f = facets_[g];
+    const np::ContactResult r = np::springContact(body, np::mergeSprings(f.parts), tolerances);
+    if (!r.colliding()) continue;
+    int main = 0;  // the key: the triangle carrying most of the load
+    std::vector<int> members;
+    for (std::size_t m = 0; m < f.parts.size(); ++m) {
+      if (f.parts[m].weight > f.parts[main].weight) main = static_cast<int>(m);
+      members.push_back(mesh().key(mesh().candidate(f.candidates[m])));
+    }
+    add(r, f.candidates[main], std::move(members));
+  }
 }

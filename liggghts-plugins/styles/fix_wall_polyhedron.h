@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fix_wall_hertz_mindlin.h"
+#include "idem/narrowphase/triangle_wall.h"
 
 namespace LAMMPS_NS {
 
@@ -28,10 +29,16 @@ class FixWallPolyhedron : public FixWallHertzMindlin {
   bool contactOf(int i, const idem::contact::Vec3& point, const idem::contact::Vec3& normal,
                  idem::contact::Contact& contact) override;
   double particleSize(int i) const override;
+  void meshContacts(int i, std::vector<MeshContact>& out) override;
 
  private:
   FixPolyhedronShapes* shapes_ = nullptr;
-  mutable std::vector<double> templateSieve_;  // square-channel size of each unit template
+  mutable std::vector<double> templateSieve_;
+  struct Facet {  // coplanar spring parts of one atom, merged into one contact
+    std::vector<idem::narrowphase::SpringPart> parts;
+    std::vector<int> candidates;
+  };
+  std::vector<Facet> facets_;  // reused  // square-channel size of each unit template
 };
 
 }  // namespace LAMMPS_NS

@@ -161,11 +161,16 @@ VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall) {
 
 ContactResult planeSpringContact(const Body& particle, const PlaneWall& wall,
                                  const Tolerances& tolerances) {
-  const VertexSpringSum springs = vertexSpringSum(particle, wall);
+  return springSumContact(vertexSpringSum(particle, wall), wall,
+                          tolerances.touching * particle.shape->boundingRadius());
+}
+
+ContactResult springSumContact(const VertexSpringSum& springs, const PlaneWall& wall,
+                               double touching) {
   ContactResult r;
   r.normal = wall.normal.normalized();
   r.overlap = springs.deepestDepth;
-  r.status = statusOf(springs.deepestDepth, tolerances.touching * particle.shape->boundingRadius());
+  r.status = statusOf(springs.deepestDepth, touching);
   if (r.status != ContactStatus::Colliding) return r;
   if (springs.vertices == 0) {  // cannot happen above the tolerance; kept as a guard
     r.status = ContactStatus::Touching;

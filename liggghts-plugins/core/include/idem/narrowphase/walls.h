@@ -62,5 +62,9 @@ VertexSpringSum vertexSpringSum(const Body& particle, const PlaneWall& wall);
 /// and the feature fields are not set.
 ContactResult planeSpringContact(const Body& particle, const PlaneWall& wall,
                                  const Tolerances& tolerances = {});
+/// planeSpringContact's result from springs already summed against `wall` (also the mesh
+/// walls' merged facets, triangle_wall.h); `touching` is the absolute touching tolerance.
+ContactResult springSumContact(const VertexSpringSum& springs, const PlaneWall& wall,
+                               double touching);
 
 }  // namespace idem::narrowphase

@@ -1,0 +1,104 @@
+// A convex polyhedron against one triangle of a wall mesh (fix wall/polyhedron mesh ...).
+//
+// A mesh wall acts like the plane wall (walls.h) wherever it is flat, and like a convex body
+// where it has an edge or a corner that sticks out:
+//   * Face part: the penetrating corners of the polyhedron are Hertz springs, exactly as on a
+//     plane (vertexSpringSum), each corner counted by the one triangle whose REGION holds it.
+//     The region of a triangle is bounded by one side plane per edge: at a boundary edge the
+//     plane through the edge perpendicular to the triangle; at an edge shared with a neighbour
+//     the bisector plane of the two triangles (through the edge). The bisector regions of
+//     adjacent triangles partition space (each corner belongs to the nearer surface), so on a
+//     flat mesh the parts of its triangles add up to exactly the plane's springs ("one wall,
+//     not two"), and at a crease each corner is pressed by one facet only, continuously as the
+//     crease flattens. The parts of coplanar triangles are merged into one contact
+//     (mergeSprings + springContact).
+//   * Feature part: where the mesh ends or is convex (LIGGGHTS's active edges and corners, each
+//     active on exactly one of the triangles that share it), the exact penetration of the
+//     polyhedron and the triangle by the separating-axis theorem: the axes are the triangle's
+//     normal, the polyhedron's face normals and the cross products of their edges; the axis of
+//     least overlap is the minimum translation (exact for two convex polytopes). When that axis
+//     leaves the triangle through an active edge or corner, the contact is a single Hertz
+//     contact of that depth (a triangle edge into a face of the grain, a corner into a face, or
+//     edge against edge), acting at the penetrating part of the triangle's feature moved to the
+//     mid-depth; otherwise the triangle contributes its face part.
+// Sign convention as types.h: the normal points from the wall (body j) into the particle.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "idem/narrowphase/types.h"
+#include "idem/narrowphase/walls.h"
+
+namespace idem::narrowphase {
+
+/// One mesh triangle in the world frame, with what the mesh knows about its edges.
+/// Edge k runs from node k to node k+1 (mod 3); corner k is node k.
+struct WallTriangle {
+  std::array<Vec3, 3> node;
+  Vec3 normal = Vec3::UnitZ();  ///< unit, either orientation (the wall acts from both sides)
+  /// Unit normal of each edge's side plane, pointing into the triangle's region (sidePlanes()).
+  std::array<Vec3, 3> sideNormal;
+  /// Of two triangles sharing an edge, the one that counts a corner lying exactly on their
+  /// common side plane (ties are measure-zero but happen in aligned test scenes).
+  std::array<bool, 3> ownsEdge{{true, true, true}};
+  /// Boundary or convex-crease edges and corners where a feature contact may start (LIGGGHTS's
+  /// edgeActive / cornerActive: one triangle per shared edge or corner).
+  std::array<bool, 3> edgeActive{{false, false, false}};
+  std::array<bool, 3> cornerActive{{false, false, false}};
+};
+
+/// Unit normal of the triangle (node 0, 1, 2 counter-clockwise), or nullopt if degenerate:
+/// area below `relativeArea` times the square of its longest edge.
+std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea = 1e-10);
+
+/// Side-plane normals of a triangle: for edge k, in the triangle's plane and perpendicular to
+/// the edge (boundary, neighbourNormal[k] empty), or the bisector of the triangle's plane and
+/// its neighbour's across the edge (either orientation of the neighbour's normal).
+std::array<Vec3, 3> sidePlanes(const std::array<Vec3, 3>& node, const Vec3& normal,
+                               const std::array<std::optional<Vec3>, 3>& neighbourNormal);
+
+/// Whether point x lies in the region of triangle t (on the inner side of its side planes; on a
+/// side plane only for an edge the triangle owns).
+bool inRegion(const WallTriangle& t, const Vec3& x);
+
+/// The corners of the particle below the triangle's plane (on the side away from the particle's
+/// centre) and in its region, as Hertz springs (walls.h): sums of d^{3/2} and d^{3/2} x.
+struct SpringPart {
+  Vec3 normal = Vec3::UnitZ();  ///< the triangle's normal, oriented towards the particle
+  Vec3 planePoint = Vec3::Zero();
+  double weight = 0.0;             ///< sum of d_k^{3/2}
+  Vec3 weightedPoint = Vec3::Zero();  ///< sum of d_k^{3/2} x_k (relative to the particle centre)
+  int vertices = 0;
+  double deepestDepth = 0.0;  ///< of the corners in the region (0 if none)
+};
+SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t);
+
+/// Sum of the spring parts of coplanar triangles (same oriented normal and plane).
+SpringPart mergeSprings(const std::vector<SpringPart>& parts);
+
+/// The wall contact of the merged springs: as planeSpringContact on their plane.
+ContactResult springContact(const Body& particle, const SpringPart& springs,
+                            const Tolerances& tolerances = {});
+
+/// The feature part: the separating-axis contact of the particle with an active edge or corner
+/// of the triangle; nullopt when the axis of least overlap is the triangle's face or leaves
+/// through an inactive feature (the face part applies), Separated when they do not overlap.
+/// `featureI/J`, `type` are set (the triangle's feature is Edge or Vertex).
+std::optional<ContactResult> triangleFeatureContact(const Body& particle, const Mat3& R,
+                                                    const WallTriangle& t,
+                                                    const Tolerances& tolerances = {});
+
+/// Whether the particle's bounding sphere reaches an active edge or corner of the triangle
+/// (cheap test before triangleFeatureContact).
+bool reachesActiveFeature(const Body& particle, const WallTriangle& t);
+
+/// Where a sphere (centre c, radius r) meets the triangle, as the wall point and the normal
+/// towards the centre: the face when the foot of the perpendicular from c lies in the
+/// triangle's region, else the closest point of an active edge or corner; nullopt if none of
+/// them is within r.
+std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const WallTriangle& t);
+
+}  // namespace idem::narrowphase

@@ -1,0 +1,270 @@
+// A convex polyhedron against one triangle of a wall mesh; see triangle_wall.h.
+#include "idem/narrowphase/triangle_wall.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "idem/narrowphase/contact_manifold.h"
+
+namespace idem::narrowphase {
+namespace {
+
+/// The triangle's normal oriented towards the particle centre c.
+Vec3 normalTowards(const WallTriangle& t, const Vec3& c) {
+  return t.normal.dot(c - t.node[0]) >= 0.0 ? t.normal : Vec3(-t.normal);
+}
+
+/// Extent of the world-frame vertices of the particle along a: min and max of a . x.
+struct Extent {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+};
+Extent particleExtent(const std::vector<Vec3>& x, const Vec3& a) {
+  Extent e;
+  for (const Vec3& p : x) {
+    const double h = a.dot(p);
+    e.lo = std::min(e.lo, h);
+    e.hi = std::max(e.hi, h);
+  }
+  return e;
+}
+
+/// A candidate separating axis: unit, oriented from the triangle towards the particle.
+struct Axis {
+  Vec3 a = Vec3::UnitZ();
+  double overlap = std::numeric_limits<double>::infinity();
+};
+
+/// Overlap of particle and triangle along unit axis a (oriented from the triangle towards the
+/// particle): how far the triangle's highest point lies above the particle's lowest.
+/// Negative when the axis separates them (either way round).
+double overlapAlong(const std::vector<Vec3>& x, const WallTriangle& t, const Vec3& a) {
+  Extent tri;
+  for (const Vec3& p : t.node) {
+    tri.lo = std::min(tri.lo, a.dot(p));
+    tri.hi = std::max(tri.hi, a.dot(p));
+  }
+  const Extent particle = particleExtent(x, a);
+  return std::min(tri.hi - particle.lo, particle.hi - tri.lo < 0.0 ? particle.hi - tri.lo
+                                                                    : tri.hi - particle.lo);
+}
+
+/// The axis of least overlap among the triangle normal (n, towards the particle), the
+/// particle's face normals and the edge-edge cross products (separating-axis theorem).
+Axis leastOverlapAxis(const Body& particle, const Mat3& R, const std::vector<Vec3>& x,
+                      const WallTriangle& t, const Vec3& n) {
+  const Vec3& c = particle.pose.position;
+  const Vec3 centroid = (t.node[0] + t.node[1] + t.node[2]) / 3.0;
+  Axis best;
+  auto consider = [&](Vec3 a) {
+    const double norm = a.norm();
+    if (!(norm > 1e-12)) return;  // parallel edges: not an axis
+    a /= norm;
+    if (a.dot(c - centroid) < 0.0) a = -a;
+    const double s = overlapAlong(x, t, a);
+    if (s < best.overlap) best = Axis{a, s};
+  };
+  best = Axis{n, overlapAlong(x, t, n)};
+  for (const Vec3& m : particle.shape->faceNormals()) consider(R * m);
+  for (const auto& e : particle.shape->edges()) {
+    const Vec3 d = R * (particle.shape->vertices()[e[1]] - particle.shape->vertices()[e[0]]);
+    for (int k = 0; k < 3; ++k) consider(d.cross(t.node[(k + 1) % 3] - t.node[k]));
+  }
+  return best;
+}
+
+/// The part of segment p-q inside the particle (clipped by its face planes); false if none.
+bool segmentInside(const Body& particle, const Mat3& R, Vec3& p, Vec3& q) {
+  double lo = 0.0, hi = 1.0;
+  const auto& faces = particle.shape->faces();
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Vec3 m = R * particle.shape->faceNormals()[f];
+    const Vec3 onFace = vertexWorld(particle, R, faces[f][0]);
+    const double hp = m.dot(p - onFace), hq = m.dot(q - onFace);  // > 0 outside
+    if (hp > 0.0 && hq > 0.0) return false;
+    if (hp > 0.0) lo = std::max(lo, hp / (hp - hq));
+    if (hq > 0.0) hi = std::min(hi, hp / (hp - hq));
+  }
+  if (lo > hi) return false;
+  const Vec3 a = p + lo * (q - p), b = p + hi * (q - p);
+  p = a;
+  q = b;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea) {
+  const Vec3 n = (node[1] - node[0]).cross(node[2] - node[0]);
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k) longest = std::max(longest, (node[(k + 1) % 3] - node[k]).squaredNorm());
+  if (!(n.norm() > relativeArea * longest) || !std::isfinite(n.norm())) return std::nullopt;
+  return Vec3(n.normalized());
+}
+
+std::array<Vec3, 3> sidePlanes(const std::array<Vec3, 3>& node, const Vec3& normal,
+                               const std::array<std::optional<Vec3>, 3>& neighbourNormal) {
+  std::array<Vec3, 3> side;
+  const Vec3 centroid = (node[0] + node[1] + node[2]) / 3.0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e = (node[(k + 1) % 3] - node[k]).normalized();
+    Vec3 inward = normal.cross(e);  // in the plane, perpendicular to the edge
+    if (inward.dot(centroid - node[k]) < 0.0) inward = -inward;
+    Vec3 m = inward;
+    if (neighbourNormal[k]) {
+      // bisector of the two planes: its normal is the mean of the two in-plane inward normals
+      // (the neighbour's pointing away from the neighbour, i.e. into this triangle)
+      Vec3 other = neighbourNormal[k]->cross(e);
+      if (other.dot(inward) < 0.0) other = -other;  // the neighbour's outward = into us
+      m = (inward + other).normalized();
+      if (!(m.norm() > 0.5)) m = inward;  // folded back onto itself: keep the perpendicular
+    }
+    side[k] = m;
+  }
+  return side;
+}
+
+bool inRegion(const WallTriangle& t, const Vec3& x) {
+  for (int k = 0; k < 3; ++k) {
+    const double h = t.sideNormal[k].dot(x - t.node[k]);
+    if (h < 0.0 || (h == 0.0 && !t.ownsEdge[k])) return false;
+  }
+  return true;
+}
+
+SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t) {
+  SpringPart part;
+  const Vec3& c = particle.pose.position;
+  part.normal = normalTowards(t, c);
+  part.planePoint = t.node[0];
+  const double centreHeight = part.normal.dot(c - t.node[0]);
+  for (const Vec3& v : particle.shape->vertices()) {
+    const Vec3 arm = R * v;
+    const double depth = -(centreHeight + part.normal.dot(arm));  // relative to the centre
+    if (!(depth > 0.0) || !inRegion(t, c + arm)) continue;
+    const double w = depth * std::sqrt(depth);
+    part.weight += w;
+    part.weightedPoint += w * arm;
+    part.deepestDepth = std::max(part.deepestDepth, depth);
+    ++part.vertices;
+  }
+  return part;
+}
+
+SpringPart mergeSprings(const std::vector<SpringPart>& parts) {
+  SpringPart sum;
+  if (parts.empty()) return sum;
+  sum.normal = parts.front().normal;
+  sum.planePoint = parts.front().planePoint;
+  for (const SpringPart& p : parts) {
+    sum.weight += p.weight;
+    sum.weightedPoint += p.weightedPoint;
+    sum.vertices += p.vertices;
+    sum.deepestDepth = std::max(sum.deepestDepth, p.deepestDepth);
+  }
+  return sum;
+}
+
+ContactResult springContact(const Body& particle, const SpringPart& springs,
+                            const Tolerances& tolerances) {
+  VertexSpringSum sum;
+  sum.vertices = springs.vertices;
+  sum.deepestDepth = springs.deepestDepth;
+  if (springs.weight > 0.0) {
+    sum.effectiveDepth = std::cbrt(springs.weight * springs.weight);
+    sum.loadCentre = particle.pose.position + springs.weightedPoint / springs.weight;
+  }
+  return springSumContact(sum, PlaneWall{springs.planePoint, springs.normal},
+                          tolerances.touching * particle.shape->boundingRadius());
+}
+
+bool reachesActiveFeature(const Body& particle, const WallTriangle& t) {
+  const Vec3& c = particle.pose.position;
+  const double r = particle.shape->boundingRadius();
+  for (int k = 0; k < 3; ++k) {
+    if (t.cornerActive[k] && (c - t.node[k]).squaredNorm() < r * r) return true;
+    if (!t.edgeActive[k]) continue;
+    const Vec3 p = t.node[k], e = t.node[(k + 1) % 3] - p;
+    const double s = std::clamp(e.dot(c - p) / e.squaredNorm(), 0.0, 1.0);
+    if ((c - (p + s * e)).squaredNorm() < r * r) return true;
+  }
+  return false;
+}
+
+std::optional<ContactResult> triangleFeatureContact(const Body& particle, const Mat3& R,
+                                                    const WallTriangle& t,
+                                                    const Tolerances& tolerances) {
+  const double scale = particle.shape->boundingRadius();
+  const double tolerance = tolerances.touching * scale;
+  std::vector<Vec3> x;
+  x.reserve(particle.shape->vertices().size());
+  for (int k = 0; k < static_cast<int>(particle.shape->vertices().size()); ++k)
+    x.push_back(vertexWorld(particle, R, k));
+  const Vec3 n = normalTowards(t, particle.pose.position);
+  const Axis axis = leastOverlapAxis(particle, R, x, t, n);
+  ContactResult r;
+  r.normal = axis.a;
+  r.overlap = axis.overlap;
+  if (axis.overlap <= tolerance) return r;  // Separated (or touching: no force)
+  if (axis.a.dot(n) > std::cos(tolerances.featureAngle)) return std::nullopt;  // the face
+  // the triangle's feature along the axis: its corners within the tolerance of the top
+  double top = -std::numeric_limits<double>::infinity();
+  for (const Vec3& p : t.node) top = std::max(top, axis.a.dot(p));
+  std::array<int, 3> at{};
+  int count = 0;
+  for (int k = 0; k < 3; ++k)
+    if (axis.a.dot(t.node[k]) >= top - tolerance) at[count++] = k;
+  Vec3 point;
+  if (count == 1) {
+    if (!t.cornerActive[at[0]]) return std::nullopt;
+    point = t.node[at[0]];
+    r.featureJ = Feature::Vertex;
+  } else if (count == 2) {
+    const int k = (at[1] == at[0] + 1) ? at[0] : at[1];  // edge k runs from node k to k+1
+    if (!t.edgeActive[k]) return std::nullopt;
+    Vec3 p = t.node[k], q = t.node[(k + 1) % 3];
+    if (!segmentInside(particle, R, p, q)) {  // touching the particle's surface only
+      p = t.node[k];
+      q = t.node[(k + 1) % 3];
+    }
+    point = 0.5 * (p + q);
+    r.featureJ = Feature::Edge;
+  } else {
+    return std::nullopt;  // the whole face along the axis: the face part
+  }
+  r.status = ContactStatus::Colliding;
+  r.witnessJ = point;
+  r.witnessI = point - axis.overlap * axis.a;
+  r.contactPoint = point - 0.5 * axis.overlap * axis.a;
+  r.featureI = supportingFeature(particle, R, -axis.a, tolerances.featureAngle).kind;
+  r.type = contactTypeOf(r.featureI, r.featureJ);
+  return r;
+}
+
+std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const WallTriangle& t) {
+  const Vec3 n = normalTowards(t, c);
+  const double height = n.dot(c - t.node[0]);
+  if (!(height < r)) return std::nullopt;
+  const Vec3 foot = c - height * n;
+  if (inRegion(t, foot)) return PlaneWall{foot, n};
+  // closest point on the boundary of the triangle: an edge or a corner, if active
+  double best = r * r;
+  std::optional<PlaneWall> frame;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 p = t.node[k], e = t.node[(k + 1) % 3] - p;
+    const double s = std::clamp(e.dot(c - p) / e.squaredNorm(), 0.0, 1.0);
+    const bool active = s == 0.0 ? t.cornerActive[k]
+                        : s == 1.0 ? t.cornerActive[(k + 1) % 3]
+                                   : t.edgeActive[k];
+    const Vec3 q = p + s * e;
+    const double d2 = (c - q).squaredNorm();
+    if (active && d2 < best && d2 > 0.0) {
+      best = d2;
+      frame = PlaneWall{q, (c - q) / std::sqrt(d2)};
+    }
+  }
+  return frame;
+}
+
+}  // namespace idem::narrowphase

@@ -1,0 +1,166 @@
+#include "mesh_wall_triangles.h"
+
+#include <cstring>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_mesh_surface.h"
+#include "fix_neighlist_mesh.h"
+#include "force.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "tri_mesh.h"
+
+using namespace LAMMPS_NS;
+namespace np = idem::narrowphase;
+using np::Vec3;
+
+namespace {
+Vec3 vec(const double* x) { return Vec3(x[0], x[1], x[2]); }
+}  // namespace
+
+MeshWallTriangles::MeshWallTriangles(LAMMPS* lmp, const char* style, int narg, char** arg,
+                                     int& iarg)
+    : Pointers(lmp), style_(style) {
+  auto fail = [&](const std::string& what) {
+    error->all(FLERR, (style_ + ": mesh: " + what).c_str());
+  };
+  if (iarg + 1 >= narg || strcmp(arg[iarg], "n_meshes"))
+    fail("expected 'mesh n_meshes N meshes ID1 ... IDN' (as fix wall/gran)");
+  const int n = force->inumeric(FLERR, arg[iarg + 1]);
+  if (n < 1) fail("n_meshes must be >= 1");
+  iarg += 2;
+  if (iarg >= narg || strcmp(arg[iarg], "meshes")) fail("expected 'meshes ID1 ... IDN' after n_meshes");
+  if (iarg + n >= narg)
+    fail("meshes lists fewer IDs than n_meshes = " + std::to_string(n));
+  for (int k = 1; k <= n; ++k) {
+    const char* id = arg[iarg + k];
+    const int f = modify->find_fix(id);
+    if (f < 0) fail(std::string("no fix with ID '") + id + "'; meshes must name fix mesh/surface IDs");
+    auto* mesh = dynamic_cast<FixMeshSurface*>(modify->fix[f]);
+    if (!mesh || strncmp(modify->fix[f]->style, "mesh/surface", 12))
+      fail(std::string("fix '") + id + "' is a fix " + modify->fix[f]->style +
+           ", not a fix mesh/surface");
+    meshes_.push_back(mesh);
+  }
+  iarg += 1 + n;
+  triangles_.resize(meshes_.size());
+}
+
+void MeshWallTriangles::createNeighbourLists(int igroup) {
+  for (FixMeshSurface* m : meshes_) m->createWallNeighList(igroup);
+}
+
+int MeshWallTriangles::key(const Candidate& c) const {
+  return keyOffset_[c.mesh] + meshes_[c.mesh]->triMesh()->id(c.tri) + 1;
+}
+
+int MeshWallTriangles::materialType(const Candidate& c) const {
+  return meshes_[c.mesh]->atomTypeWall();
+}
+
+void MeshWallTriangles::check(const double* radius, const int* mask, int groupbit, int nlocal) {
+  auto fail = [&](const std::string& what) { error->one(FLERR, (style_ + ": " + what).c_str()); };
+  keyOffset_.assign(meshes_.size() + 1, 0);
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    TriMesh* mesh = meshes_[m]->triMesh();
+    keyOffset_[m + 1] = keyOffset_[m] + mesh->sizeGlobal();
+    for (int i = 0; i < mesh->sizeLocal(); ++i) {
+      std::array<Vec3, 3> node;
+      for (int k = 0; k < 3; ++k) {
+        double x[3];
+        mesh->node(i, k, x);
+        node[k] = vec(x);
+      }
+      const std::string which = std::string("mesh ") + meshes_[m]->id + ", triangle " +
+                                std::to_string(mesh->id(i)) + " (STL facet " +
+                                std::to_string(mesh->lineNo(i)) + ")";
+      if (!np::triangleNormal(node)) fail(which + " is degenerate (zero area)");
+      int onEdge[3] = {0, 0, 0};
+      for (int j = 0; j < mesh->nNeighs(i); ++j) {
+        const int local = mesh->map(mesh->neighFaces(i, j), 0);
+        int ie = -1, je = -1;
+        if (local >= 0 && mesh->shareEdge(i, local, ie, je)) ++onEdge[ie];
+      }
+      for (int k = 0; k < 3; ++k)
+        if (onEdge[k] > 1)
+          fail(which + " is non-manifold: its edge " + std::to_string(k) + " is shared by " +
+               std::to_string(onEdge[k] + 1) + " triangles (at most 2 accepted)");
+    }
+  }
+  // fix neighlist/mesh finds atoms within radius + skin of a triangle in bins reaching
+  // 0.5 (cutneighmax - skin) + skin: a larger grain would be missed
+  const double rmax = 0.5 * (neighbor->cutneighmax - neighbor->skin);
+  for (int i = 0; i < nlocal; ++i)
+    if ((mask[i] & groupbit) && radius[i] > rmax * (1.0 + 1e-12))
+      fail("a grain of bounding radius " + std::to_string(radius[i]) +
+           " is larger than the mesh neighbour lists allow (" + std::to_string(rmax) +
+           " = (neighbour cutoff - skin) / 2); the pair style's cutoff must cover the largest "
+           "grain");
+}
+
+void MeshWallTriangles::buildTriangles(int m) {
+  TriMesh* mesh = meshes_[m]->triMesh();
+  const int nall = mesh->sizeLocal() + mesh->sizeGhost();
+  auto& tris = triangles_[m];
+  tris.resize(nall);
+  for (int i = 0; i < nall; ++i) {
+    np::WallTriangle& t = tris[i];
+    for (int k = 0; k < 3; ++k) {
+      double x[3];
+      mesh->node(i, k, x);
+      t.node[k] = vec(x);
+      t.edgeActive[k] = mesh->edgeActive(i, k);
+      t.cornerActive[k] = mesh->cornerActive(i, k);
+    }
+    t.normal = np::triangleNormal(t.node, 0.0).value_or(Vec3::UnitZ());
+  }
+  // side planes: the bisector with the neighbour across each shared edge
+  for (int i = 0; i < nall; ++i) {
+    std::array<std::optional<Vec3>, 3> neighbour;
+    np::WallTriangle& t = tris[i];
+    t.ownsEdge = {true, true, true};
+    for (int j = 0; j < mesh->nNeighs(i); ++j) {
+      const int id = mesh->neighFaces(i, j);
+      const int local = mesh->map(id, 0);
+      int ie = -1, je = -1;
+      if (local < 0 || !mesh->shareEdge(i, local, ie, je)) continue;
+      neighbour[ie] = tris[local].normal;
+      t.ownsEdge[ie] = mesh->id(i) < id;
+    }
+    t.sideNormal = np::sidePlanes(t.node, t.normal, neighbour);
+  }
+}
+
+void MeshWallTriangles::update(int nlocal) {
+  std::vector<std::vector<Candidate>> perAtom(nlocal);
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    buildTriangles(static_cast<int>(m));
+    FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
+    const int nall = static_cast<int>(triangles_[m].size());
+    for (int t = 0; t < nall; ++t)
+      for (int i : list->get_contact_list(t))
+        if (i < nlocal) perAtom[i].push_back(Candidate{static_cast<int>(m), t});
+  }
+  first_.assign(nlocal + 1, 0);
+  candidates_.clear();
+  for (int i = 0; i < nlocal; ++i) {
+    first_[i] = static_cast<int>(candidates_.size());
+    candidates_.insert(candidates_.end(), perAtom[i].begin(), perAtom[i].end());
+  }
+  first_[nlocal] = static_cast<int>(candidates_.size());
+}
+
+Vec3 MeshWallTriangles::velocityAt(const Candidate& c, const Vec3& x) const {
+  TriMesh* mesh = meshes_[c.mesh]->triMesh();
+  auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
+  if (!v) return Vec3::Zero();
+  const np::WallTriangle& t = triangle(c);
+  // barycentric coordinates of x's projection on the triangle's plane
+  const Vec3 e1 = t.node[1] - t.node[0], e2 = t.node[2] - t.node[0], d = x - t.node[0];
+  const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
+  const double det = a * cc - b * b;
+  const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det, l0 = 1.0 - l1 - l2;
+  double*** vel = v->begin();
+  return l0 * vec(vel[c.tri][0]) + l1 * vec(vel[c.tri][1]) + l2 * vec(vel[c.tri][2]);
+}

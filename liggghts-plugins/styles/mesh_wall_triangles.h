@@ -1,0 +1,58 @@
+// The triangles of LIGGGHTS `fix mesh/surface` meshes as core WallTriangles, and the candidate
+// triangles of each local atom from the meshes' own neighbour lists (fix neighlist/mesh, as
+// stock fix wall/gran uses them): the mesh access of fix wall/hertz/mindlin and
+// fix wall/polyhedron in their `mesh n_meshes N meshes ID ...` form.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "idem/narrowphase/triangle_wall.h"
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+
+class FixMeshSurface;
+
+class MeshWallTriangles : protected Pointers {
+ public:
+  /// Reads `n_meshes N meshes ID1 .. IDN` at arg[iarg] (advanced past it); errors name `style`.
+  MeshWallTriangles(LAMMPS* lmp, const char* style, int narg, char** arg, int& iarg);
+  /// Creates each mesh's wall neighbour list for the fix's group (stock createWallNeighList).
+  void createNeighbourLists(int igroup);
+  /// Checks the meshes (degenerate, non-manifold triangles) and the neighbour setup against the
+  /// grains' radii: error->all naming what is wrong.
+  void check(const double* radius, const int* mask, int groupbit, int nlocal);
+
+  /// One candidate (atom, triangle) of this step.
+  struct Candidate {
+    int mesh = 0, tri = 0;  ///< mesh index, local triangle index (owned or ghost)
+  };
+  /// Rebuilds the triangles and, per local atom, its candidate triangles (CSR: first(i)..).
+  void update(int nlocal);
+  int firstCandidate(int i) const { return first_[i]; }
+  int lastCandidate(int i) const { return first_[i + 1]; }
+  const Candidate& candidate(int k) const { return candidates_[k]; }
+  const idem::narrowphase::WallTriangle& triangle(const Candidate& c) const {
+    return triangles_[c.mesh][c.tri];
+  }
+  /// A key of the triangle, unique over the fix's meshes and the same on every rank.
+  int key(const Candidate& c) const;
+  /// The mesh's velocity at point x (barycentric on the triangle's node velocities; zero for a
+  /// mesh that does not move).
+  idem::narrowphase::Vec3 velocityAt(const Candidate& c, const idem::narrowphase::Vec3& x) const;
+  /// The material (atom type) of the candidate's mesh: `type` of its fix mesh/surface.
+  int materialType(const Candidate& c) const;
+  int meshCount() const { return static_cast<int>(meshes_.size()); }
+
+ private:
+  void buildTriangles(int m);
+  std::string style_;
+  std::vector<FixMeshSurface*> meshes_;
+  std::vector<int> keyOffset_;  // per mesh: keys of its triangles start here
+  std::vector<std::vector<idem::narrowphase::WallTriangle>> triangles_;
+  std::vector<Candidate> candidates_;
+  std::vector<int> first_;
+};
+
+}  // namespace LAMMPS_NS
