@@ -73,8 +73,7 @@ void MeshWallTriangles::check(const double* radius, const int* mask, int groupbi
         node[k] = vec(x);
       }
       const std::string which = std::string("mesh ") + meshes_[m]->id + ", triangle " +
-                                std::to_string(mesh->id(i)) + " (STL facet " +
-                                std::to_string(mesh->lineNo(i)) + ")";
+                                std::to_string(mesh->id(i));
       if (!np::triangleNormal(node)) fail(which + " is degenerate (zero area)");
       int onEdge[3] = {0, 0, 0};
       for (int j = 0; j < mesh->nNeighs(i); ++j) {
