@@ -127,7 +127,7 @@ void MeshWallTriangles::buildTriangles(int m) {
       neighbour[ie] = tris[local].normal;
       t.ownsEdge[ie] = mesh->id(i) < id;
     }
-    t.sideNormal = np::sidePlanes(t.node, t.normal, neighbour);
+    np::setSidePlanes(t, neighbour);
   }
 }
 

@@ -93,6 +93,17 @@ bool segmentInside(const Body& particle, const Mat3& R, Vec3& p, Vec3& q) {
   return true;
 }
 
+/// Whether x (in the triangle's plane) lies on the triangle, up to rounding of its size.
+bool footOnTriangle(const WallTriangle& t, const Vec3& x) {
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e = t.node[(k + 1) % 3] - t.node[k];
+    Vec3 inward = t.normal.cross(e);
+    if (inward.dot(t.node[(k + 2) % 3] - t.node[k]) < 0.0) inward = -inward;
+    if (inward.dot(x - t.node[k]) < -1e-9 * e.squaredNorm()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea) {
@@ -103,31 +114,35 @@ std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relat
   return Vec3(n.normalized());
 }
 
-std::array<Vec3, 3> sidePlanes(const std::array<Vec3, 3>& node, const Vec3& normal,
-                               const std::array<std::optional<Vec3>, 3>& neighbourNormal) {
-  std::array<Vec3, 3> side;
-  const Vec3 centroid = (node[0] + node[1] + node[2]) / 3.0;
+void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& neighbourNormal) {
+  const Vec3 centroid = (t.node[0] + t.node[1] + t.node[2]) / 3.0;
   for (int k = 0; k < 3; ++k) {
-    const Vec3 e = (node[(k + 1) % 3] - node[k]).normalized();
-    Vec3 inward = normal.cross(e);  // in the plane, perpendicular to the edge
-    if (inward.dot(centroid - node[k]) < 0.0) inward = -inward;
+    // the edge from its lexicographically smaller end: the same numbers in both triangles
+    Vec3 p = t.node[k], q = t.node[(k + 1) % 3];
+    if (std::lexicographical_compare(q.data(), q.data() + 3, p.data(), p.data() + 3)) std::swap(p, q);
+    const Vec3 e = (q - p).normalized();
+    Vec3 inward = t.normal.cross(e);  // in the plane, perpendicular to the edge
+    if (inward.dot(centroid - p) < 0.0) inward = -inward;
     Vec3 m = inward;
     if (neighbourNormal[k]) {
-      // bisector of the two planes: its normal is the mean of the two in-plane inward normals
-      // (the neighbour's pointing away from the neighbour, i.e. into this triangle)
+      // bisector: the mean of this triangle's inward and the neighbour's outward perpendicular
+      // (summed in a fixed order, so that the neighbour computes exactly -m)
       Vec3 other = neighbourNormal[k]->cross(e);
-      if (other.dot(inward) < 0.0) other = -other;  // the neighbour's outward = into us
-      m = (inward + other).normalized();
-      if (!(m.norm() > 0.5)) m = inward;  // folded back onto itself: keep the perpendicular
+      if (other.dot(inward) < 0.0) other = -other;
+      const bool first = std::lexicographical_compare(t.normal.data(), t.normal.data() + 3,
+                                                      neighbourNormal[k]->data(),
+                                                      neighbourNormal[k]->data() + 3);
+      const Vec3 sum = first ? Vec3(inward + other) : Vec3(other + inward);
+      m = sum.norm() > 0.5 ? Vec3(sum / sum.norm()) : inward;  // folded flat: the perpendicular
     }
-    side[k] = m;
+    t.sideNormal[k] = m;
+    t.sidePoint[k] = p;
   }
-  return side;
 }
 
 bool inRegion(const WallTriangle& t, const Vec3& x) {
   for (int k = 0; k < 3; ++k) {
-    const double h = t.sideNormal[k].dot(x - t.node[k]);
+    const double h = t.sideNormal[k].dot(x - t.sidePoint[k]);
     if (h < 0.0 || (h == 0.0 && !t.ownsEdge[k])) return false;
   }
   return true;
@@ -247,7 +262,9 @@ std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const Wall
   const double height = n.dot(c - t.node[0]);
   if (!(height < r)) return std::nullopt;
   const Vec3 foot = c - height * n;
-  if (inRegion(t, foot)) return PlaneWall{foot, n};
+  // the centre decides between triangles (the regions partition space exactly); the foot must
+  // also lie on the triangle, up to rounding (not beyond a ridge: then an edge acts)
+  if (inRegion(t, c) && footOnTriangle(t, foot)) return PlaneWall{foot, n};
   // closest point on the boundary of the triangle: an edge or a corner, if active
   double best = r * r;
   std::optional<PlaneWall> frame;

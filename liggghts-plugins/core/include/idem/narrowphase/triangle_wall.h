@@ -39,8 +39,11 @@ namespace idem::narrowphase {
 struct WallTriangle {
   std::array<Vec3, 3> node;
   Vec3 normal = Vec3::UnitZ();  ///< unit, either orientation (the wall acts from both sides)
-  /// Unit normal of each edge's side plane, pointing into the triangle's region (sidePlanes()).
+  /// Each edge's side plane (setSidePlanes): unit normal into the triangle's region, and a point
+  /// on it (the edge's lexicographically smaller end, so that two triangles sharing the edge
+  /// evaluate exactly opposite heights and no point near it is counted twice or lost).
   std::array<Vec3, 3> sideNormal;
+  std::array<Vec3, 3> sidePoint;
   /// Of two triangles sharing an edge, the one that counts a corner lying exactly on their
   /// common side plane (ties are measure-zero but happen in aligned test scenes).
   std::array<bool, 3> ownsEdge{{true, true, true}};
@@ -54,11 +57,11 @@ struct WallTriangle {
 /// area below `relativeArea` times the square of its longest edge.
 std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea = 1e-10);
 
-/// Side-plane normals of a triangle: for edge k, in the triangle's plane and perpendicular to
-/// the edge (boundary, neighbourNormal[k] empty), or the bisector of the triangle's plane and
-/// its neighbour's across the edge (either orientation of the neighbour's normal).
-std::array<Vec3, 3> sidePlanes(const std::array<Vec3, 3>& node, const Vec3& normal,
-                               const std::array<std::optional<Vec3>, 3>& neighbourNormal);
+/// Sets the side planes of t from its nodes and normal: for edge k, the plane through the edge
+/// perpendicular to the triangle (boundary, neighbourNormal[k] empty), or the bisector of the
+/// triangle's plane and its neighbour's across the edge (either orientation of the neighbour's
+/// normal; pass the neighbour's own `normal` so that both compute the same plane).
+void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& neighbourNormal);
 
 /// Whether point x lies in the region of triangle t (on the inner side of its side planes; on a
 /// side plane only for an edge the triangle owns).

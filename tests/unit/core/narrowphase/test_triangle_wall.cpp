@@ -1,0 +1,191 @@
+// A polyhedron against mesh triangles (triangle_wall.h): a flat mesh against the primitive plane,
+// the bisector regions at a crease, the separating-axis contact at an active edge against the
+// analytic depth, spheres on a flat mesh; under random rigid motions of the whole scene.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "idem/narrowphase/triangle_wall.h"
+#include "idem/shape/generators.h"
+#include "placement.h"
+
+namespace idem::narrowphase {
+namespace {
+
+using testing::placed;
+using testing::randomRotation;
+using testing::uniform;
+
+/// A triangle of a mesh whose neighbours across each edge have the given normals (or none).
+WallTriangle meshTriangle(const std::array<Vec3, 3>& node,
+                          const std::array<std::optional<Vec3>, 3>& neighbour,
+                          std::array<bool, 3> owns = {true, true, true}) {
+  WallTriangle t;
+  t.node = node;
+  t.normal = *triangleNormal(node);
+  setSidePlanes(t, neighbour);
+  t.ownsEdge = owns;
+  return t;
+}
+
+/// The flat square [-a, a]^2 at z = 0, cut into n x n squares of two triangles, moved by (Q, p).
+std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p) {
+  std::vector<std::array<Vec3, 3>> nodes;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x0 = -a + 2 * a * i / n, x1 = -a + 2 * a * (i + 1) / n;
+      const double y0 = -a + 2 * a * j / n, y1 = -a + 2 * a * (j + 1) / n;
+      nodes.push_back({Vec3(x0, y0, 0), Vec3(x1, y0, 0), Vec3(x1, y1, 0)});
+      nodes.push_back({Vec3(x0, y0, 0), Vec3(x1, y1, 0), Vec3(x0, y1, 0)});
+    }
+  std::vector<WallTriangle> tris;
+  for (auto& tri : nodes)
+    for (Vec3& v : tri) v = Q * v + p;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    // every edge shared by two coplanar triangles is inside the square; owner: lower index
+    std::array<std::optional<Vec3>, 3> neighbour;
+    std::array<bool, 3> owns{{true, true, true}};
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 a0 = nodes[k][e], a1 = nodes[k][(e + 1) % 3];
+      for (std::size_t m = 0; m < nodes.size(); ++m) {
+        if (m == k) continue;
+        for (int f = 0; f < 3; ++f)
+          if ((nodes[m][f] - a1).norm() < 1e-12 && (nodes[m][(f + 1) % 3] - a0).norm() < 1e-12) {
+            neighbour[e] = *triangleNormal(nodes[m]);
+            owns[e] = k < m;
+          }
+      }
+    }
+    tris.push_back(meshTriangle(nodes[k], neighbour, owns));
+  }
+  return tris;
+}
+
+TEST(TriangleWall, FlatMeshSpringsAreThePlaneSprings) {
+  // a box anywhere over a flat mesh of 18 triangles: the merged spring parts of the triangles
+  // give the primitive plane's contact (walls.h) — one wall, not several
+  std::mt19937_64 rng(5);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Quat Qm = randomRotation(rng);
+    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    const auto mesh = flatGrid(3.0, 3, Qm, pm);
+    const Vec3 n = Qm * Vec3::UnitZ();
+    const Vec3 c = pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
+    const Body body = placed(b, c, randomRotation(rng));
+    const Mat3 R = rotationOf(body);
+    std::vector<SpringPart> parts;
+    for (const WallTriangle& t : mesh) parts.push_back(triangleSprings(body, R, t));
+    const ContactResult m = springContact(body, mergeSprings(parts));
+    const ContactResult p = planeSpringContact(body, PlaneWall{pm, n});
+    ASSERT_EQ(m.colliding(), p.colliding());
+    if (!p.colliding()) continue;
+    EXPECT_NEAR(m.overlap, p.overlap, 1e-12);
+    EXPECT_NEAR((m.contactPoint - p.contactPoint).norm(), 0.0, 1e-11);
+    EXPECT_NEAR((m.normal - p.normal).norm(), 0.0, 1e-12);
+  }
+}
+
+TEST(TriangleWall, BisectorRegionsPartitionSpaceAtACrease) {
+  // two triangles sharing edge a-b, folded by +-40 deg (valley and ridge): every point near
+  // the shared edge lies in exactly one of the two regions
+  std::mt19937_64 rng(9);
+  for (double fold : {-40.0, -5.0, 0.0, 5.0, 40.0}) {
+    const double f = fold * M_PI / 180.0;
+    const Vec3 a(0, -1, 0), b(0, 1, 0), c(-1, 0, 0), d(std::cos(f), 0, std::sin(f));
+    const std::array<Vec3, 3> n0{{a, b, c}}, n1{{b, a, d}};
+    const Vec3 m0 = *triangleNormal(n0), m1 = *triangleNormal(n1);
+    const WallTriangle t0 = meshTriangle(n0, {m1, std::nullopt, std::nullopt}, {true, true, true});
+    const WallTriangle t1 = meshTriangle(n1, {m0, std::nullopt, std::nullopt}, {false, true, true});
+    for (int k = 0; k < 2000; ++k) {
+      const Vec3 x(uniform(rng, -0.2, 0.2), uniform(rng, -0.3, 0.3), uniform(rng, -0.2, 0.2));
+      EXPECT_EQ(int(inRegion(t0, x)) + int(inRegion(t1, x)), 1) << "fold " << fold;
+    }
+  }
+}
+
+TEST(TriangleWall, ActiveEdgeIntoABoxFaceHasTheAnalyticDepth) {
+  // the boundary edge y = 0 of a large triangle (region y > 0, plane z = 0) reaches a depth
+  // delta into the +y face of a box of half-size h beside it: the contact is the edge into the
+  // face, depth delta, normal -y, at the middle of the edge's part inside the box, mid-depth
+  std::mt19937_64 rng(13);
+  const double h = 0.5;
+  const shape::ConvexPolyhedron b = shape::box(2 * h, 2 * h, 2 * h);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Vec3 p(uniform(rng, -3, 3), uniform(rng, -3, 3), uniform(rng, -3, 3));
+    const double delta = uniform(rng, 1e-4, 0.2), x0 = uniform(rng, -0.3, 0.3);
+    const double z0 = uniform(rng, -0.2, 0.2);  // the box straddles the triangle's plane
+    WallTriangle t = meshTriangle({Q * Vec3(-5, 0, 0) + p, Q * Vec3(5, 0, 0) + p, Q * Vec3(0, 5, 0) + p},
+                                  {std::nullopt, std::nullopt, std::nullopt});
+    t.edgeActive = {true, true, true};
+    const Body body = placed(b, Q * Vec3(x0, -h + delta, z0) + p, Q);
+    const auto r = triangleFeatureContact(body, rotationOf(body), t);
+    ASSERT_TRUE(r.has_value());
+    ASSERT_TRUE(r->colliding());
+    EXPECT_NEAR(r->overlap, delta, 1e-12);
+    EXPECT_NEAR((r->normal - Q * Vec3(0, -1, 0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(r->featureJ, Feature::Edge);
+    EXPECT_EQ(r->featureI, Feature::Face);
+    EXPECT_NEAR((r->contactPoint - (Q * Vec3(x0, 0.5 * delta, 0) + p)).norm(), 0.0, 1e-11);
+    // the same edge inactive (shared with a coplanar neighbour): the face part applies
+    t.edgeActive = {false, false, false};
+    EXPECT_FALSE(triangleFeatureContact(body, rotationOf(body), t).has_value());
+  }
+}
+
+TEST(TriangleWall, SeparatedWhenAnAxisSeparates) {
+  const shape::ConvexPolyhedron b = shape::box(1, 1, 1);
+  WallTriangle t = meshTriangle({Vec3(-5, 0, 0), Vec3(5, 0, 0), Vec3(0, 5, 0)},
+                                {std::nullopt, std::nullopt, std::nullopt});
+  t.edgeActive = {true, true, true};
+  const Body body = placed(b, Vec3(0, -0.51, 0), Quat::Identity());  // 0.01 beside the edge
+  const auto r = triangleFeatureContact(body, rotationOf(body), t);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FALSE(r->colliding());
+}
+
+TEST(TriangleWall, SphereOnAFlatMeshTouchesOneTriangle) {
+  // a sphere over a flat mesh (also exactly above shared edges and diagonals) gets one face
+  // contact, at the foot of the perpendicular, at the distance of the plane
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Vec3 p(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    const auto mesh = flatGrid(3.0, 3, Q, p);
+    const bool onEdge = trial % 3 == 0;  // exactly above a grid line x = 1 or a diagonal x = y
+    const double u = uniform(rng, -2.5, 2.5);
+    const Vec3 local = onEdge ? (trial % 2 ? Vec3(1.0, u, 0.4) : Vec3(u, u, 0.4))
+                              : Vec3(uniform(rng, -2.5, 2.5), u, uniform(rng, 0.1, 0.45));
+    const Vec3 c = Q * local + p;
+    int contacts = 0;
+    for (const WallTriangle& t : mesh)
+      if (const auto frame = sphereTriangleFrame(c, 0.5, t)) {
+        ++contacts;
+        EXPECT_NEAR((frame->point - (Q * Vec3(local.x(), local.y(), 0) + p)).norm(), 0.0, 1e-12);
+      }
+    EXPECT_EQ(contacts, 1) << "at " << local.transpose();
+  }
+}
+
+TEST(TriangleWall, SphereBesideAnActiveEdgeTouchesTheEdge) {
+  WallTriangle t = meshTriangle({Vec3(-5, 0, 0), Vec3(5, 0, 0), Vec3(0, 5, 0)},
+                                {std::nullopt, std::nullopt, std::nullopt});
+  const Vec3 c(0.5, -0.3, 0.4);  // 0.5 from the edge y = z = 0
+  EXPECT_FALSE(sphereTriangleFrame(c, 0.6, t).has_value());  // edge inactive
+  t.edgeActive = {true, true, true};
+  const auto frame = sphereTriangleFrame(c, 0.6, t);
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_NEAR((frame->point - Vec3(0.5, 0, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((frame->normal - Vec3(0, -0.6, 0.8)).norm(), 0.0, 1e-15);
+  EXPECT_FALSE(sphereTriangleFrame(c, 0.49, t).has_value());
+}
+
+TEST(TriangleWall, DegenerateTriangleHasNoNormal) {
+  EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0, 0)}).has_value());
+  EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)}).has_value());
+  EXPECT_TRUE(triangleNormal({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}).has_value());
+}
+
+}  // namespace
+}  // namespace idem::narrowphase
