@@ -341,16 +341,16 @@ void FixWallHertzMindlin::meshContacts(int i, std::vector<MeshContact>& out) {
                                                     frame->normal,
                                                     mesh_->velocityAt(cand, frame->point));
     if (!c) continue;
-    out.push_back(MeshContact{*c, mesh_->materialType(cand), mesh_->key(cand), {}});
+    out.push_back(MeshContact{*c, mesh_->materialType(cand), mesh_->key(cand)});
   }
 }
 
 double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
   if (double* record = history_->find(i, c.key, false)) return record;
   double* record = history_->find(i, c.key, true);
-  for (int member : c.members)  // the facet's record, kept last step under another triangle
-    if (member != c.key)
-      if (const double* old = history_->find(i, member, false)) {
+  for (int m = 0; m < c.memberCount; ++m)  // the facet's record, kept under another triangle
+    if (c.members[m] != c.key)
+      if (const double* old = history_->find(i, c.members[m], false)) {
         std::copy(old, old + history_->historySize(), record);
         break;
       }
@@ -364,7 +364,7 @@ void FixWallHertzMindlin::meshPostForce() {
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
   if (neighbor->ago == 0) mesh_->check(atom->radius, mask, groupbit, nlocal);
-  mesh_->update(nlocal);
+  mesh_->update(nlocal, neighbor->ago == 0);
   history_->beginSweep();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || mesh_->firstCandidate(i) == mesh_->lastCandidate(i)) continue;

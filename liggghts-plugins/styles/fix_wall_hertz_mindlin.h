@@ -5,6 +5,7 @@
 #ifndef LMP_FIX_WALL_HERTZ_MINDLIN_H
 #define LMP_FIX_WALL_HERTZ_MINDLIN_H
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -50,7 +51,9 @@ class FixWallHertzMindlin : public Fix {
     idem::contact::Contact contact;
     int materialType = 1;
     int key = 0;
-    std::vector<int> members;
+    static constexpr int kMembers = 8;  // facets of more triangles keep the first ones
+    std::array<int, kMembers> members{};
+    int memberCount = 0;
   };
   virtual const char* styleName() const { return "fix wall/hertz/mindlin"; }
   virtual void initGeometry() {}

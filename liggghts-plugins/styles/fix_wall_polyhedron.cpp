@@ -78,10 +78,16 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   const np::Mat3 R = np::rotationOf(body);
   const BodyState state{body.pose.position, toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
   const double L = shapes_->equivalentDiameter(i);
-  auto add = [&](const np::ContactResult& r, int k, std::vector<int> members) {
+  auto add = [&](const np::ContactResult& r, int k, const Facet* facet) {
     const auto& cand = mesh().candidate(k);
     const auto c = np::makeWallContact(r, state, L, mesh().velocityAt(cand, r.contactPoint));
-    if (c) out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand), std::move(members)});
+    if (!c) return;
+    out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand)});
+    if (!facet) return;
+    MeshContact& added = out.back();
+    for (int m : facet->candidates)
+      if (added.memberCount < MeshContact::kMembers)
+        added.members[added.memberCount++] = mesh().key(mesh().candidate(m));
   };
   const np::Tolerances tolerances;
   const double sameDirection = std::cos(tolerances.featureAngle);
@@ -91,7 +97,7 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
     const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
     if (np::reachesActiveFeature(body, t)) {
       if (const auto feature = np::triangleFeatureContact(body, R, t, tolerances)) {
-        if (feature->colliding()) add(*feature, k, {});
+        if (feature->colliding()) add(*feature, k, nullptr);
         continue;
       }
     }
@@ -110,11 +116,8 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
     const np::ContactResult r = np::springContact(body, np::mergeSprings(f.parts), tolerances);
     if (!r.colliding()) continue;
     int main = 0;  // the key: the triangle carrying most of the load
-    std::vector<int> members;
-    for (std::size_t m = 0; m < f.parts.size(); ++m) {
+    for (std::size_t m = 1; m < f.parts.size(); ++m)
       if (f.parts[m].weight > f.parts[main].weight) main = static_cast<int>(m);
-      members.push_back(mesh().key(mesh().candidate(f.candidates[m])));
-    }
-    add(r, f.candidates[main], std::move(members));
+    add(r, f.candidates[main], &f);
   }
 }

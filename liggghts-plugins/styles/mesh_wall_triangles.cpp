@@ -93,12 +93,13 @@ void MeshWallTriangles::check(const double* radius, const int* mask, int groupbi
   for (int i = 0; i < nlocal; ++i)
     if ((mask[i] & groupbit) && radius[i] > rmax * (1.0 + 1e-12))
       fail("a grain of bounding radius " + std::to_string(radius[i]) +
-           " is larger than the mesh neighbour lists allow (" + std::to_string(rmax) +
-           " = (neighbour cutoff - skin) / 2); the pair style's cutoff must cover the largest "
-           "grain");
+           " is larger than the mesh neighbour lists allow: (neighbour cutoff " +
+           std::to_string(neighbor->cutneighmax) + " - skin " + std::to_string(neighbor->skin) +
+           ") / 2 = " + std::to_string(rmax) +
+           "; the pair style's cutoff must cover the largest grain (a granular pair style)");
 }
 
-void MeshWallTriangles::buildTriangles(int m) {
+void MeshWallTriangles::buildTriangles(int m, bool topology) {
   TriMesh* mesh = meshes_[m]->triMesh();
   const int nall = mesh->sizeLocal() + mesh->sizeGhost();
   auto& tris = triangles_[m];
@@ -114,52 +115,66 @@ void MeshWallTriangles::buildTriangles(int m) {
     }
     t.normal = np::triangleNormal(t.node, 0.0).value_or(Vec3::UnitZ());
   }
+  auto& across = across_[m];
+  if (topology || across.size() != tris.size()) {
+    across.assign(nall, Across{});
+    for (int i = 0; i < nall; ++i)
+      for (int j = 0; j < mesh->nNeighs(i); ++j) {
+        const int id = mesh->neighFaces(i, j);
+        const int local = mesh->map(id, 0);
+        int ie = -1, je = -1;
+        if (local < 0 || !mesh->shareEdge(i, local, ie, je)) continue;
+        across[i].local[ie] = local;
+        across[i].owns[ie] = mesh->id(i) < id;
+      }
+  }
   // side planes: the bisector with the neighbour across each shared edge
   for (int i = 0; i < nall; ++i) {
     std::array<std::optional<Vec3>, 3> neighbour;
-    np::WallTriangle& t = tris[i];
-    t.ownsEdge = {true, true, true};
-    for (int j = 0; j < mesh->nNeighs(i); ++j) {
-      const int id = mesh->neighFaces(i, j);
-      const int local = mesh->map(id, 0);
-      int ie = -1, je = -1;
-      if (local < 0 || !mesh->shareEdge(i, local, ie, je)) continue;
-      neighbour[ie] = tris[local].normal;
-      t.ownsEdge[ie] = mesh->id(i) < id;
-    }
-    np::setSidePlanes(t, neighbour);
+    for (int k = 0; k < 3; ++k)
+      if (across[i].local[k] >= 0) neighbour[k] = tris[across[i].local[k]].normal;
+    tris[i].ownsEdge = across[i].owns;
+    np::setSidePlanes(tris[i], neighbour);
   }
 }
 
-void MeshWallTriangles::update(int nlocal) {
-  std::vector<std::vector<Candidate>> perAtom(nlocal);
+void MeshWallTriangles::update(int nlocal, bool rebuilt) {
+  across_.resize(meshes_.size());
+  velocity_.assign(meshes_.size(), nullptr);
+  first_.assign(nlocal + 1, 0);
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    buildTriangles(static_cast<int>(m));
+    TriMesh* mesh = meshes_[m]->triMesh();
+    const std::size_t nall = mesh->sizeLocal() + mesh->sizeGhost();
+    if (rebuilt || mesh->isMoving() || mesh->isDeforming() || triangles_[m].size() != nall)
+      buildTriangles(static_cast<int>(m), rebuilt);
+    auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
+    if (v) velocity_[m] = v->begin();
+    // count the candidates of each atom (first_[i + 1]), then fill (counting sort by atom)
+    FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
+    for (std::size_t t = 0; t < nall; ++t)
+      for (int i : list->get_contact_list(t))
+        if (i < nlocal) ++first_[i + 1];
+  }
+  for (int i = 0; i < nlocal; ++i) first_[i + 1] += first_[i];
+  candidates_.resize(first_[nlocal]);
+  fill_.assign(first_.begin(), first_.end() - 1);
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
     FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
     const int nall = static_cast<int>(triangles_[m].size());
     for (int t = 0; t < nall; ++t)
       for (int i : list->get_contact_list(t))
-        if (i < nlocal) perAtom[i].push_back(Candidate{static_cast<int>(m), t});
+        if (i < nlocal) candidates_[fill_[i]++] = Candidate{static_cast<int>(m), t};
   }
-  first_.assign(nlocal + 1, 0);
-  candidates_.clear();
-  for (int i = 0; i < nlocal; ++i) {
-    first_[i] = static_cast<int>(candidates_.size());
-    candidates_.insert(candidates_.end(), perAtom[i].begin(), perAtom[i].end());
-  }
-  first_[nlocal] = static_cast<int>(candidates_.size());
 }
 
 Vec3 MeshWallTriangles::velocityAt(const Candidate& c, const Vec3& x) const {
-  TriMesh* mesh = meshes_[c.mesh]->triMesh();
-  auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
-  if (!v) return Vec3::Zero();
+  double*** vel = velocity_[c.mesh];
+  if (!vel) return Vec3::Zero();
   const np::WallTriangle& t = triangle(c);
   // barycentric coordinates of x's projection on the triangle's plane
   const Vec3 e1 = t.node[1] - t.node[0], e2 = t.node[2] - t.node[0], d = x - t.node[0];
   const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
   const double det = a * cc - b * b;
   const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det, l0 = 1.0 - l1 - l2;
-  double*** vel = v->begin();
   return l0 * vec(vel[c.tri][0]) + l1 * vec(vel[c.tri][1]) + l2 * vec(vel[c.tri][2]);
 }

@@ -28,8 +28,10 @@ class MeshWallTriangles : protected Pointers {
   struct Candidate {
     int mesh = 0, tri = 0;  ///< mesh index, local triangle index (owned or ghost)
   };
-  /// Rebuilds the triangles and, per local atom, its candidate triangles (CSR: first(i)..).
-  void update(int nlocal);
+  /// Brings the triangles up to date (all of them after a neighbour-list build, `rebuilt`, or
+  /// when the mesh moves; nothing otherwise) and lists, per local atom, its candidate
+  /// triangles (firstCandidate(i) .. lastCandidate(i)).
+  void update(int nlocal, bool rebuilt);
   int firstCandidate(int i) const { return first_[i]; }
   int lastCandidate(int i) const { return first_[i + 1]; }
   const Candidate& candidate(int k) const { return candidates_[k]; }
@@ -46,13 +48,22 @@ class MeshWallTriangles : protected Pointers {
   int meshCount() const { return static_cast<int>(meshes_.size()); }
 
  private:
-  void buildTriangles(int m);
+  /// The triangles' nodes, normals and side planes; with `topology`, first their neighbours
+  /// across each edge (local index, -1 if none here).
+  void buildTriangles(int m, bool topology);
+  struct Across {
+    std::array<int, 3> local{{-1, -1, -1}};
+    std::array<bool, 3> owns{{true, true, true}};
+  };
+  std::vector<std::vector<Across>> across_;
+  std::vector<double***> velocity_;  // per mesh: node velocities of fix move/mesh, or null
   std::string style_;
   std::vector<FixMeshSurface*> meshes_;
   std::vector<int> keyOffset_;  // per mesh: keys of its triangles start here
   std::vector<std::vector<idem::narrowphase::WallTriangle>> triangles_;
   std::vector<Candidate> candidates_;
   std::vector<int> first_;
+  std::vector<int> fill_;
 };
 
 }  // namespace LAMMPS_NS

@@ -2,7 +2,7 @@
 # Bad mesh-wall input stops with an error naming what is wrong (and nothing hangs or crashes):
 # a meshes ID that is no fix, one that is not a fix mesh/surface, fewer IDs than n_meshes,
 # keywords that do not apply to meshes, a non-manifold mesh (an edge of three triangles), a
-# degenerate triangle. 1 rank, about 10 s.
+# degenerate triangle, a grain larger than the mesh neighbour lists cover. 1 rank, about 20 s.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
@@ -31,5 +31,13 @@ expect material good.stl "mesh n_meshes 1 meshes mesh material 1" "keyword mater
 expect velocity good.stl "mesh n_meshes 1 meshes mesh velocity 0 0 1" "keyword velocity does not apply to a mesh wall"
 expect nonmanifold nonmanifold.stl "mesh n_meshes 1 meshes mesh" "non-manifold|too many neigh|[Bb]ad mesh"
 expect degenerate degenerate.stl "mesh n_meshes 1 meshes mesh" "degenerate|[Bb]ad mesh|angle"
+# no granular pair style: the neighbour cutoff does not cover the grain
+sed -e 's/^pair_style .*$/pair_style none/' -e 's/^pair_coeff .*$//' -e 's/^atom_modify .*$/atom_modify map array sort 0 0/' "$here/in.bad" > in.nopair
+timeout 60 mpirun --allow-run-as-root --oversubscribe -np 1 "$exe" -in in.nopair -var STL good.stl -var WALLARGS "mesh n_meshes 1 meshes mesh" -log none -echo none > too_big.out 2>&1
+if grep -q "is larger than the mesh neighbour lists allow" too_big.out; then
+  echo "ok   too_big: $(grep -Eo "ERROR.*" too_big.out | head -1 | cut -c1-200)"
+else
+  echo "FAIL too_big: expected the neighbour-list size error"; grep -E "ERROR" too_big.out | head -3; fails=$((fails + 1))
+fi
 echo "mesh_wall_bad_input: $fails failed"
 exit $((fails > 0))
