@@ -91,8 +91,8 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   };
   const np::Tolerances tolerances;
   const double sameDirection = std::cos(tolerances.featureAngle);
-  for (Facet& f : facets_) f.parts.clear(), f.candidates.clear();
   int nFacets = 0;
+  np::cornerArms(body, R, arms_);
   for (int k = mesh().firstCandidate(i); k < mesh().lastCandidate(i); ++k) {
     const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
     if (np::reachesActiveFeature(body, t)) {
@@ -101,23 +101,25 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
         continue;
       }
     }
-    np::SpringPart part = np::triangleSprings(body, R, t);
-    if (part.vertices == 0) continue;
-    int g = 0;  // the facet of this plane, else a new one
-    while (g < nFacets && !(facets_[g].parts[0].normal.dot(part.normal) > sameDirection &&
-                            std::abs(part.normal.dot(part.planePoint - facets_[g].parts[0].planePoint)) < 1e-3 * L))
-      ++g;
-    if (g == nFacets && ++nFacets > static_cast<int>(facets_.size())) facets_.emplace_back();
-    facets_[g].parts.push_back(part);
-    facets_[g].candidates.push_back(k);
+    int g = 0;  // the facet of this triangle's plane, else a new one
+    while (g < nFacets && !np::onFacetPlane(facets_[g].springs, t, sameDirection, 1e-3 * L)) ++g;
+    if (g == nFacets) {
+      if (++nFacets > static_cast<int>(facets_.size())) facets_.emplace_back();
+      np::beginFacet(facets_[g].springs, body, arms_, t);
+      facets_[g].candidates.clear();
+      facets_[g].main = -1;
+      facets_[g].mainCount = 0;
+    }
+    Facet& f = facets_[g];
+    const int taken = np::addTriangle(f.springs, body, arms_, t);
+    if (taken == 0) continue;
+    f.candidates.push_back(k);
+    if (taken > f.mainCount) f.main = k, f.mainCount = taken;  // the key: most corners
   }
   for (int g = 0; g < nFacets; ++g) {
     const Facet& f = facets_[g];
-    const np::ContactResult r = np::springContact(body, np::mergeSprings(f.parts), tolerances);
-    if (!r.colliding()) continue;
-    int main = 0;  // the key: the triangle carrying most of the load
-    for (std::size_t m = 1; m < f.parts.size(); ++m)
-      if (f.parts[m].weight > f.parts[main].weight) main = static_cast<int>(m);
-    add(r, f.candidates[main], &f);
+    if (f.main < 0) continue;
+    const np::ContactResult r = np::springContact(body, f.springs.sum, tolerances);
+    if (r.colliding()) add(r, f.main, &f);
   }
 }

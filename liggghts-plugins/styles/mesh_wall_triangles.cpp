@@ -141,7 +141,8 @@ void MeshWallTriangles::buildTriangles(int m, bool topology) {
 void MeshWallTriangles::update(int nlocal, bool rebuilt) {
   across_.resize(meshes_.size());
   velocity_.assign(meshes_.size(), nullptr);
-  first_.assign(nlocal + 1, 0);
+  // fix neighlist/mesh rebuilds its lists only with the neighbour lists: so do the candidates
+  const bool relist = rebuilt || first_.size() != static_cast<std::size_t>(nlocal) + 1;
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     TriMesh* mesh = meshes_[m]->triMesh();
     const std::size_t nall = mesh->sizeLocal() + mesh->sizeGhost();
@@ -149,8 +150,13 @@ void MeshWallTriangles::update(int nlocal, bool rebuilt) {
       buildTriangles(static_cast<int>(m), rebuilt);
     auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
     if (v) velocity_[m] = v->begin();
-    // count the candidates of each atom (first_[i + 1]), then fill (counting sort by atom)
+  }
+  if (!relist) return;
+  first_.assign(nlocal + 1, 0);
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
     FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
+    const std::size_t nall = triangles_[m].size();
+    // count the candidates of each atom (first_[i + 1]), then fill (counting sort by atom)
     for (std::size_t t = 0; t < nall; ++t)
       for (int i : list->get_contact_list(t))
         if (i < nlocal) ++first_[i + 1];

@@ -1,9 +1,9 @@
 #!/bin/bash
 # Item 4 of issue 20: the cost of a mesh wall against a primitive wall with the same contacts.
 # N x N = 400 grains rest on a floor without touching one another (every contact is a wall
-# contact); the loop time of STEPS steps with the primitive zplane, with a flat STL floor
+# contact); the CPU time of STEPS steps with the primitive zplane, with a flat STL floor
 # (coarse: 200 triangles of 22 mm; fine: 3200 of 5.5 mm, grains 4 mm) and with no wall (no
-# gravity: the cost of everything but the wall). Wall cost = loop time - loop time without it.
+# gravity: the cost of everything but the wall). Wall cost = CPU time - CPU time without it.
 #   bash validation/mesh-walls/cost.sh [EXE] [BASE_EXE]
 # BASE_EXE (optional): a binary without the mesh feature; the primitive runs are repeated with
 # it ("a scene without mesh walls pays nothing"). Writes results/cost.md.
@@ -12,7 +12,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 exe="${1:-$root/build/liggghts-plugins/styles/liggghts-idem}"
 base="${2:-}"
-steps="${STEPS:-5000}"
+steps="${STEPS:-30000}"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 cd "$work"
 cp "$here"/*.cost .
@@ -20,15 +20,20 @@ cp "$here"/*.cost .
 /usr/bin/python3 "$root/tests/integration/mesh_wall_incline/make_stl.py" fine.stl -0.11 0.11 -0.11 0.11 40 40
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 repeats="${REPEATS:-3}"
-loop() {  # exe shape wall wallstyle stl -> loop seconds of the timed run, the least of $repeats
-  local best=""
+cpu() {  # exe shape wall wallstyle stl steps -> user CPU seconds of the whole run, least of $repeats
+  local best=1e300
   for r in $(seq "$repeats"); do
-    mpirun -np 1 "$1" -in "$here/in.cost" -var SHAPE "$2" -var WALL "$3" -var WALLSTYLE "$4" -var STL "$5" \
-      -var N 20 -var STEPS "$steps" -log none -echo none > run.out 2>&1 || { tail -5 run.out >&2; exit 1; }
-    t=$(grep "^Loop time" run.out | tail -1 | awk '{print $4}')
-    best=$(/usr/bin/python3 -c "print(min(x for x in [$t, ${best:-1e300}]))")
+    /usr/bin/time -f "%U" -o cpu.txt "$1" -in "$here/in.cost" -var SHAPE "$2" -var WALL "$3" -var WALLSTYLE "$4" \
+      -var STL "$5" -var N 20 -var STEPS "$6" -log none -echo none > run.out 2>&1 || { tail -5 run.out >&2; exit 1; }
+    best=$(/usr/bin/python3 -c "print(min($best, float(open('cpu.txt').read().split()[-1])))")
   done
   echo "$best"
+}
+loop() {  # exe shape wall wallstyle stl -> CPU seconds of the timed $steps steps (run minus setup)
+  local a b
+  a=$(cpu "$1" "$2" "$3" "$4" "$5" "$steps")
+  b=$(cpu "$1" "$2" "$3" "$4" "$5" 0)
+  /usr/bin/python3 -c "print(f'{$a - $b:.3f}')"
 }
 out="$here/results/cost.md"
 mkdir -p "$here/results"
@@ -38,8 +43,9 @@ mkdir -p "$here/results"
   echo "date $(date -u '+%Y-%m-%d %H:%M UTC'); commit $(git -C "$root" rev-parse --short HEAD) (+$(git -C "$root" status --porcelain liggghts-plugins | wc -l) uncommitted under liggghts-plugins); machine $(uname -n), $(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg) at start"
   echo "command: bash validation/mesh-walls/cost.sh $exe${base:+ $base} (STEPS=$steps)"
   echo
-  echo "400 grains resting on a floor, no grain-grain contact; loop time of $steps steps on 1 rank [s], the least of $repeats runs (the machine is shared);"
-  echo "wall cost = loop time - loop time without the wall."
+  echo "400 grains resting on a floor, no grain-grain contact; CPU time of $steps steps on 1 rank [s]: user CPU of a run with them minus that of"
+  echo "the same run without them, each the least of $repeats runs (the machine is shared: CPU time, not wall time);"
+  echo "wall cost = CPU time - CPU time without the wall."
   echo
   echo "| grains | wall fix | no wall | primitive zplane | mesh, 200 triangles | mesh, 3200 triangles | mesh/primitive wall cost (200 / 3200) |"
   echo "|---|---|---|---|---|---|---|"

@@ -148,14 +148,25 @@ bool inRegion(const WallTriangle& t, const Vec3& x) {
   return true;
 }
 
+void cornerArms(const Body& particle, const Mat3& R, std::vector<Vec3>& arms) {
+  arms.clear();
+  for (const Vec3& v : particle.shape->vertices()) arms.push_back(R * v);
+}
+
 SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t) {
+  std::vector<Vec3> arms;
+  cornerArms(particle, R, arms);
+  return triangleSprings(particle, arms, t);
+}
+
+SpringPart triangleSprings(const Body& particle, const std::vector<Vec3>& arms,
+                           const WallTriangle& t) {
   SpringPart part;
   const Vec3& c = particle.pose.position;
   part.normal = normalTowards(t, c);
   part.planePoint = t.node[0];
   const double centreHeight = part.normal.dot(c - t.node[0]);
-  for (const Vec3& v : particle.shape->vertices()) {
-    const Vec3 arm = R * v;
+  for (const Vec3& arm : arms) {
     const double depth = -(centreHeight + part.normal.dot(arm));  // relative to the centre
     if (!(depth > 0.0) || !inRegion(t, c + arm)) continue;
     const double w = depth * std::sqrt(depth);
@@ -165,6 +176,49 @@ SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriang
     ++part.vertices;
   }
   return part;
+}
+
+void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
+                const WallTriangle& t) {
+  const Vec3& c = particle.pose.position;
+  f.sum = SpringPart{};
+  f.sum.normal = normalTowards(t, c);
+  f.sum.planePoint = t.node[0];
+  const double centreHeight = f.sum.normal.dot(c - t.node[0]);
+  f.depth.resize(arms.size());
+  f.open.clear();
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    f.depth[k] = -(centreHeight + f.sum.normal.dot(arms[k]));  // relative to the centre
+    if (f.depth[k] > 0.0) f.open.push_back(static_cast<int>(k));
+  }
+}
+
+bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance) {
+  if (!(std::abs(f.sum.normal.dot(t.normal)) > cosAngle)) return false;
+  for (const Vec3& p : t.node)
+    if (!(std::abs(f.sum.normal.dot(p - f.sum.planePoint)) < distance)) return false;
+  return true;
+}
+
+int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
+                const WallTriangle& t) {
+  int added = 0;
+  for (std::size_t m = 0; m < f.open.size();) {
+    const int k = f.open[m];
+    if (!inRegion(t, particle.pose.position + arms[k])) {
+      ++m;
+      continue;
+    }
+    const double d = f.depth[k], w = d * std::sqrt(d);
+    f.sum.weight += w;
+    f.sum.weightedPoint += w * arms[k];
+    f.sum.deepestDepth = std::max(f.sum.deepestDepth, d);
+    ++f.sum.vertices;
+    ++added;
+    f.open[m] = f.open.back();  // taken: no other triangle of the plane holds it
+    f.open.pop_back();
+  }
+  return added;
 }
 
 SpringPart mergeSprings(const std::vector<SpringPart>& parts) {
@@ -265,6 +319,9 @@ std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const Wall
   // the centre decides between triangles (the regions partition space exactly); the foot must
   // also lie on the triangle, up to rounding (not beyond a ridge: then an edge acts)
   if (inRegion(t, c) && footOnTriangle(t, foot)) return PlaneWall{foot, n};
+  const bool anyActive = t.edgeActive[0] || t.edgeActive[1] || t.edgeActive[2] ||
+                         t.cornerActive[0] || t.cornerActive[1] || t.cornerActive[2];
+  if (!anyActive) return std::nullopt;  // inside a flat or concave region: a neighbour's face
   // closest point on the boundary of the triangle: an edge or a corner, if active
   double best = r * r;
   std::optional<PlaneWall> frame;

@@ -86,6 +86,34 @@ TEST(TriangleWall, FlatMeshSpringsAreThePlaneSprings) {
   }
 }
 
+TEST(TriangleWall, FacetSpringsAreTheSumOfTheTriangles) {
+  // gathering a flat mesh's springs facet-wise (depths once, a taken corner not re-tested)
+  // gives the sum of the triangles' own spring parts
+  std::mt19937_64 rng(7);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Quat Qm = randomRotation(rng);
+    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    const auto mesh = flatGrid(3.0, 4, Qm, pm);
+    const Vec3 c = pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
+    const Body body = placed(b, c, randomRotation(rng));
+    std::vector<Vec3> arms;
+    cornerArms(body, rotationOf(body), arms);
+    std::vector<SpringPart> parts;
+    FacetSprings facet;
+    beginFacet(facet, body, arms, mesh[0]);
+    for (const WallTriangle& t : mesh) {
+      parts.push_back(triangleSprings(body, arms, t));
+      ASSERT_TRUE(onFacetPlane(facet, t, std::cos(1e-3), 1e-9));
+      addTriangle(facet, body, arms, t);
+    }
+    const SpringPart sum = mergeSprings(parts);
+    EXPECT_EQ(facet.sum.vertices, sum.vertices);
+    EXPECT_NEAR(facet.sum.weight, sum.weight, 1e-12 * (1 + sum.weight));
+    EXPECT_NEAR((facet.sum.weightedPoint - sum.weightedPoint).norm(), 0.0, 1e-12 * (1 + sum.weight));
+  }
+}
+
 TEST(TriangleWall, BisectorRegionsPartitionSpaceAtACrease) {
   // two triangles sharing edge a-b, folded by +-40 deg (valley and ridge): every point near
   // the shared edge lies in exactly one of the two regions

@@ -78,6 +78,29 @@ struct SpringPart {
   double deepestDepth = 0.0;  ///< of the corners in the region (0 if none)
 };
 SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t);
+/// The same from the particle's corners relative to its centre, R v_k (cornerArms), computed
+/// once for all the triangles a particle meets.
+SpringPart triangleSprings(const Body& particle, const std::vector<Vec3>& arms,
+                           const WallTriangle& t);
+void cornerArms(const Body& particle, const Mat3& R, std::vector<Vec3>& arms);
+
+/// The springs of one plane of a mesh (a flat facet), gathered triangle by triangle: the corners'
+/// depths below the plane are computed once, and a corner that one triangle's region holds is
+/// not tested against the others (the regions partition the plane's neighbourhood). The sum is
+/// that of triangleSprings over the triangles (unit test), at a fraction of the cost.
+struct FacetSprings {
+  SpringPart sum;
+  std::vector<double> depth;  ///< per corner, > 0 below the plane
+  std::vector<int> open;      ///< the penetrating corners no triangle has taken yet
+};
+/// Starts `f` on the plane of triangle t (oriented towards the particle).
+void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
+                const WallTriangle& t);
+/// Whether t lies in f's plane: its normal within cos(angle) and its nodes within `distance`.
+bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance);
+/// Adds the open corners that lie in t's region to f's springs; returns how many.
+int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
+                const WallTriangle& t);
 
 /// Sum of the spring parts of coplanar triangles (same oriented normal and plane).
 SpringPart mergeSprings(const std::vector<SpringPart>& parts);
