@@ -1,5 +1,6 @@
 #include "mesh_wall_triangles.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "atom.h"
@@ -171,6 +172,10 @@ void MeshWallTriangles::update(int nlocal, bool rebuilt) {
       for (int i : list->get_contact_list(t))
         if (i < nlocal) candidates_[fill_[i]++] = Candidate{static_cast<int>(m), t};
   }
+  // in the order of the triangles' global keys: the same sums on any number of ranks
+  for (int i = 0; i < nlocal; ++i)
+    std::sort(candidates_.begin() + first_[i], candidates_.begin() + first_[i + 1],
+              [this](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
 }
 
 Vec3 MeshWallTriangles::velocityAt(const Candidate& c, const Vec3& x) const {
