@@ -13,10 +13,10 @@
 #include "fix_contact_history_idem.h"
 #include "force.h"
 #include "group.h"
-#include "mesh_wall_triangles.h"
-#include "neighbor.h"
 #include "idem/contact/sphere_contact.h"
+#include "mesh_wall_triangles.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -76,7 +76,8 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     if (primitive_ == Primitive::Mesh &&
         (!strcmp(key, "material") || !strcmp(key, "velocity") || !strcmp(key, "servo") ||
          !strcmp(key, "permeable") || !strcmp(key, "side")))
-      fail(std::string("keyword ") + key + " does not apply to a mesh wall (its material is the "
+      fail(std::string("keyword ") + key +
+           " does not apply to a mesh wall (its material is the "
            "type of its fix mesh/surface, its motion that of fix move/mesh)");
     if (!strcmp(key, "material")) {
       if (iarg + 1 >= narg) fail("keyword material needs an atom type");
@@ -202,9 +203,12 @@ void FixWallHertzMindlin::post_create() {
   if (modify->find_fix(historyId.c_str()) < 0) {
     const std::string size = std::to_string(TangentialHistory::kSize);
     // a primitive: at most one contact per atom; a mesh: a few facets, edges, corners
-    char* fixarg[6] = {const_cast<char*>(historyId.c_str()), group->names[igroup],
-                       const_cast<char*>("contacthistory/idem"), const_cast<char*>(size.c_str()),
-                       const_cast<char*>("capacity"), const_cast<char*>(mesh_ ? "4" : "1")};
+    char* fixarg[6] = {const_cast<char*>(historyId.c_str()),
+                       group->names[igroup],
+                       const_cast<char*>("contacthistory/idem"),
+                       const_cast<char*>(size.c_str()),
+                       const_cast<char*>("capacity"),
+                       const_cast<char*>(mesh_ ? "4" : "1")};
     modify->add_fix(6, fixarg);
   }
   history_ = static_cast<FixContactHistoryIdem*>(modify->fix[modify->find_fix(historyId.c_str())]);
@@ -331,15 +335,15 @@ double FixWallHertzMindlin::compute_vector(int n) {
 // --- mesh walls ----------------------------------------------------------------------------
 
 void FixWallHertzMindlin::meshContacts(int i, std::vector<MeshContact>& out) {
-  const BodyState body{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
+  const BodyState body{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]),
+                       atom->rmass[i]};
   for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k) {
     const auto& cand = mesh_->candidate(k);
     const auto frame = idem::narrowphase::sphereTriangleFrame(body.position, atom->radius[i],
                                                               mesh_->triangle(cand));
     if (!frame) continue;
-    const auto c = idem::contact::sphereWallContact(body, atom->radius[i], frame->point,
-                                                    frame->normal,
-                                                    mesh_->velocityAt(cand, frame->point));
+    const auto c = idem::contact::sphereWallContact(
+        body, atom->radius[i], frame->point, frame->normal, mesh_->velocityAt(cand, frame->point));
     if (!c) continue;
     out.push_back(MeshContact{*c, mesh_->materialType(cand), mesh_->key(cand)});
   }

@@ -11,14 +11,13 @@
 
 #include "fix.h"
 #include "hertz_mindlin_materials.h"
-#include "mesh_wall_triangles.h"
 #include "idem/contact/hertz_mindlin.h"
 #include "idem/contact/sphere_contact.h"
+#include "mesh_wall_triangles.h"
 
 namespace LAMMPS_NS {
 
 class FixContactHistoryIdem;
-
 
 /// fix wall/hertz/mindlin: the Hertz–Mindlin–Deresiewicz law of pair hertz/mindlin between
 /// spheres and one rigid wall primitive (xplane, yplane, zplane, zcylinder inside/outside)

@@ -76,7 +76,8 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   body.pose.position = toVec3(atom->x[i]);
   body.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
   const np::Mat3 R = np::rotationOf(body);
-  const BodyState state{body.pose.position, toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
+  const BodyState state{body.pose.position, toVec3(atom->v[i]), toVec3(atom->omega[i]),
+                        atom->rmass[i]};
   const double L = shapes_->equivalentDiameter(i);
   auto add = [&](const np::ContactResult& r, int k, const Facet* facet) {
     const auto& cand = mesh().candidate(k);

@@ -36,11 +36,12 @@ class FixWallPolyhedron : public FixWallHertzMindlin {
   mutable std::vector<double> templateSieve_;
   struct Facet {  // the corner springs of one atom on one plane of a mesh: one contact
     idem::narrowphase::FacetSprings springs;
-    std::vector<int> candidates;  // the triangles holding its corners
+    std::vector<int> candidates;   // the triangles holding its corners
     int main = -1, mainCount = 0;  // the one holding most (the history key)
   };
-  std::vector<Facet> facets_;  // reused
-  std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k  // square-channel size of each unit template
+  std::vector<Facet> facets_;                  // reused
+  std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k  //
+                                               // square-channel size of each unit template
 };
 
 }  // namespace LAMMPS_NS

@@ -31,13 +31,14 @@ MeshWallTriangles::MeshWallTriangles(LAMMPS* lmp, const char* style, int narg, c
   const int n = force->inumeric(FLERR, arg[iarg + 1]);
   if (n < 1) fail("n_meshes must be >= 1");
   iarg += 2;
-  if (iarg >= narg || strcmp(arg[iarg], "meshes")) fail("expected 'meshes ID1 ... IDN' after n_meshes");
-  if (iarg + n >= narg)
-    fail("meshes lists fewer IDs than n_meshes = " + std::to_string(n));
+  if (iarg >= narg || strcmp(arg[iarg], "meshes"))
+    fail("expected 'meshes ID1 ... IDN' after n_meshes");
+  if (iarg + n >= narg) fail("meshes lists fewer IDs than n_meshes = " + std::to_string(n));
   for (int k = 1; k <= n; ++k) {
     const char* id = arg[iarg + k];
     const int f = modify->find_fix(id);
-    if (f < 0) fail(std::string("no fix with ID '") + id + "'; meshes must name fix mesh/surface IDs");
+    if (f < 0)
+      fail(std::string("no fix with ID '") + id + "'; meshes must name fix mesh/surface IDs");
     auto* mesh = dynamic_cast<FixMeshSurface*>(modify->fix[f]);
     if (!mesh || strncmp(modify->fix[f]->style, "mesh/surface", 12))
       fail(std::string("fix '") + id + "' is a fix " + modify->fix[f]->style +
@@ -73,8 +74,8 @@ void MeshWallTriangles::check(const double* radius, const int* mask, int groupbi
         mesh->node(i, k, x);
         node[k] = vec(x);
       }
-      const std::string which = std::string("mesh ") + meshes_[m]->id + ", triangle " +
-                                std::to_string(mesh->id(i));
+      const std::string which =
+          std::string("mesh ") + meshes_[m]->id + ", triangle " + std::to_string(mesh->id(i));
       if (!np::triangleNormal(node)) fail(which + " is degenerate (zero area)");
       int onEdge[3] = {0, 0, 0};
       for (int j = 0; j < mesh->nNeighs(i); ++j) {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# A mesh wall moved by fix move/mesh rotate: cases/rotating-drum's scene, small (15 spheres or one
-# polyhedron, 0.2 s
+# A mesh wall moved by fix move/mesh rotate: cases/rotating-drum's scene, small (15 spheres or 15
+# polyhedra, 0.2 s
 # of settling and 0.2 s at 3 rad/s), spheres (wall/hertz/mindlin) and polyhedra
 # (wall/polyhedron), on 1 and 2 MPI ranks (the drum's triangles and the grains cross the rank
 # boundary x = 0). Checks: the drum's friction drags the bed the way the wall moves at the
@@ -27,13 +27,10 @@ open("in.many", "w").write(s[:i] + """lattice       sc 0.007 origin 0 0 0
 region        fill block -0.016 0.016 -0.002 0.002 -0.03 -0.012 units box
 create_atoms  1 region fill units box
 """ + size + s[j:])
-open("in.one", "w").write(s[:i] + "create_atoms  1 single 0.002 0.0 -0.03 units box\n" + size + s[j:])
 PY
 /usr/bin/python3 "$case/make_drum_stl.py" drum.stl 0.05 0.02 64
-# spheres: 15 grains on a lattice; polyhedra: one grain (the polyhedral pair style's warm starts
-# differ with the rank count at round-off, which a colliding bed amplifies: that is not the mesh)
 for kind in sphere polyhedron; do
-  input=in.many; [ $kind = polyhedron ] && input=in.one
+  input=in.many
   for np in 1 2; do
     mkdir -p "${kind}_$np"
     mpirun --allow-run-as-root --oversubscribe -np $np "$exe" -in $input -var KIND $kind -var NP 15 -var L 0.004 \

@@ -46,8 +46,8 @@ double overlapAlong(const std::vector<Vec3>& x, const WallTriangle& t, const Vec
     tri.hi = std::max(tri.hi, a.dot(p));
   }
   const Extent particle = particleExtent(x, a);
-  return std::min(tri.hi - particle.lo, particle.hi - tri.lo < 0.0 ? particle.hi - tri.lo
-                                                                    : tri.hi - particle.lo);
+  return std::min(tri.hi - particle.lo,
+                  particle.hi - tri.lo < 0.0 ? particle.hi - tri.lo : tri.hi - particle.lo);
 }
 
 /// The axis of least overlap among the triangle normal (n, towards the particle), the
@@ -109,7 +109,8 @@ bool footOnTriangle(const WallTriangle& t, const Vec3& x) {
 std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea) {
   const Vec3 n = (node[1] - node[0]).cross(node[2] - node[0]);
   double longest = 0.0;
-  for (int k = 0; k < 3; ++k) longest = std::max(longest, (node[(k + 1) % 3] - node[k]).squaredNorm());
+  for (int k = 0; k < 3; ++k)
+    longest = std::max(longest, (node[(k + 1) % 3] - node[k]).squaredNorm());
   if (!(n.norm() > relativeArea * longest) || !std::isfinite(n.norm())) return std::nullopt;
   return Vec3(n.normalized());
 }
@@ -119,7 +120,8 @@ void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& ne
   for (int k = 0; k < 3; ++k) {
     // the edge from its lexicographically smaller end: the same numbers in both triangles
     Vec3 p = t.node[k], q = t.node[(k + 1) % 3];
-    if (std::lexicographical_compare(q.data(), q.data() + 3, p.data(), p.data() + 3)) std::swap(p, q);
+    if (std::lexicographical_compare(q.data(), q.data() + 3, p.data(), p.data() + 3))
+      std::swap(p, q);
     const Vec3 e = (q - p).normalized();
     Vec3 inward = t.normal.cross(e);  // in the plane, perpendicular to the edge
     if (inward.dot(centroid - p) < 0.0) inward = -inward;
@@ -129,9 +131,9 @@ void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& ne
       // (summed in a fixed order, so that the neighbour computes exactly -m)
       Vec3 other = neighbourNormal[k]->cross(e);
       if (other.dot(inward) < 0.0) other = -other;
-      const bool first = std::lexicographical_compare(t.normal.data(), t.normal.data() + 3,
-                                                      neighbourNormal[k]->data(),
-                                                      neighbourNormal[k]->data() + 3);
+      const bool first =
+          std::lexicographical_compare(t.normal.data(), t.normal.data() + 3,
+                                       neighbourNormal[k]->data(), neighbourNormal[k]->data() + 3);
       const Vec3 sum = first ? Vec3(inward + other) : Vec3(other + inward);
       m = sum.norm() > 0.5 ? Vec3(sum / sum.norm()) : inward;  // folded flat: the perpendicular
     }
@@ -328,7 +330,7 @@ std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const Wall
   for (int k = 0; k < 3; ++k) {
     const Vec3 p = t.node[k], e = t.node[(k + 1) % 3] - p;
     const double s = std::clamp(e.dot(c - p) / e.squaredNorm(), 0.0, 1.0);
-    const bool active = s == 0.0 ? t.cornerActive[k]
+    const bool active = s == 0.0   ? t.cornerActive[k]
                         : s == 1.0 ? t.cornerActive[(k + 1) % 3]
                                    : t.edgeActive[k];
     const Vec3 q = p + s * e;

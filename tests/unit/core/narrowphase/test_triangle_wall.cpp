@@ -71,7 +71,8 @@ TEST(TriangleWall, FlatMeshSpringsAreThePlaneSprings) {
     const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
     const auto mesh = flatGrid(3.0, 3, Qm, pm);
     const Vec3 n = Qm * Vec3::UnitZ();
-    const Vec3 c = pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
+    const Vec3 c =
+        pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
     const Body body = placed(b, c, randomRotation(rng));
     const Mat3 R = rotationOf(body);
     std::vector<SpringPart> parts;
@@ -95,7 +96,8 @@ TEST(TriangleWall, FacetSpringsAreTheSumOfTheTriangles) {
     const Quat Qm = randomRotation(rng);
     const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
     const auto mesh = flatGrid(3.0, 4, Qm, pm);
-    const Vec3 c = pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
+    const Vec3 c =
+        pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
     const Body body = placed(b, c, randomRotation(rng));
     std::vector<Vec3> arms;
     cornerArms(body, rotationOf(body), arms);
@@ -110,7 +112,8 @@ TEST(TriangleWall, FacetSpringsAreTheSumOfTheTriangles) {
     const SpringPart sum = mergeSprings(parts);
     EXPECT_EQ(facet.sum.vertices, sum.vertices);
     EXPECT_NEAR(facet.sum.weight, sum.weight, 1e-12 * (1 + sum.weight));
-    EXPECT_NEAR((facet.sum.weightedPoint - sum.weightedPoint).norm(), 0.0, 1e-12 * (1 + sum.weight));
+    EXPECT_NEAR((facet.sum.weightedPoint - sum.weightedPoint).norm(), 0.0,
+                1e-12 * (1 + sum.weight));
   }
 }
 
@@ -144,8 +147,9 @@ TEST(TriangleWall, ActiveEdgeIntoABoxFaceHasTheAnalyticDepth) {
     const Vec3 p(uniform(rng, -3, 3), uniform(rng, -3, 3), uniform(rng, -3, 3));
     const double delta = uniform(rng, 1e-4, 0.2), x0 = uniform(rng, -0.3, 0.3);
     const double z0 = uniform(rng, -0.2, 0.2);  // the box straddles the triangle's plane
-    WallTriangle t = meshTriangle({Q * Vec3(-5, 0, 0) + p, Q * Vec3(5, 0, 0) + p, Q * Vec3(0, 5, 0) + p},
-                                  {std::nullopt, std::nullopt, std::nullopt});
+    WallTriangle t =
+        meshTriangle({Q * Vec3(-5, 0, 0) + p, Q * Vec3(5, 0, 0) + p, Q * Vec3(0, 5, 0) + p},
+                     {std::nullopt, std::nullopt, std::nullopt});
     t.edgeActive = {true, true, true};
     const Body body = placed(b, Q * Vec3(x0, -h + delta, z0) + p, Q);
     const auto r = triangleFeatureContact(body, rotationOf(body), t);
@@ -199,7 +203,7 @@ TEST(TriangleWall, SphereOnAFlatMeshTouchesOneTriangle) {
 TEST(TriangleWall, SphereBesideAnActiveEdgeTouchesTheEdge) {
   WallTriangle t = meshTriangle({Vec3(-5, 0, 0), Vec3(5, 0, 0), Vec3(0, 5, 0)},
                                 {std::nullopt, std::nullopt, std::nullopt});
-  const Vec3 c(0.5, -0.3, 0.4);  // 0.5 from the edge y = z = 0
+  const Vec3 c(0.5, -0.3, 0.4);                              // 0.5 from the edge y = z = 0
   EXPECT_FALSE(sphereTriangleFrame(c, 0.6, t).has_value());  // edge inactive
   t.edgeActive = {true, true, true};
   const auto frame = sphereTriangleFrame(c, 0.6, t);

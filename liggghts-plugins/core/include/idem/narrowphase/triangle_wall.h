@@ -72,7 +72,7 @@ bool inRegion(const WallTriangle& t, const Vec3& x);
 struct SpringPart {
   Vec3 normal = Vec3::UnitZ();  ///< the triangle's normal, oriented towards the particle
   Vec3 planePoint = Vec3::Zero();
-  double weight = 0.0;             ///< sum of d_k^{3/2}
+  double weight = 0.0;                ///< sum of d_k^{3/2}
   Vec3 weightedPoint = Vec3::Zero();  ///< sum of d_k^{3/2} x_k (relative to the particle centre)
   int vertices = 0;
   double deepestDepth = 0.0;  ///< of the corners in the region (0 if none)
