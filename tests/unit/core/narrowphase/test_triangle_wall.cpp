@@ -61,24 +61,34 @@ std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p
   return tris;
 }
 
+/// A flat n x n mesh of [-3, 3]^2 under a random rigid motion, and a randomly turned shape
+/// whose centre is over the mesh, up to 0.6 above it.
+struct FlatScene {
+  std::vector<WallTriangle> mesh;
+  Vec3 point, normal;  // of the mesh's plane
+  Body body;
+};
+FlatScene randomFlatScene(std::mt19937_64& rng, const shape::ConvexPolyhedron& b, int n) {
+  const Quat Qm = randomRotation(rng);
+  const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+  const Vec3 c =
+      pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
+  return FlatScene{flatGrid(3.0, n, Qm, pm), pm, Qm * Vec3::UnitZ(), placed(b, c, randomRotation(rng))};
+}
+
 TEST(TriangleWall, FlatMeshSpringsAreThePlaneSprings) {
   // a box anywhere over a flat mesh of 18 triangles: the merged spring parts of the triangles
   // give the primitive plane's contact (walls.h) — one wall, not several
   std::mt19937_64 rng(5);
   const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
   for (int trial = 0; trial < 300; ++trial) {
-    const Quat Qm = randomRotation(rng);
-    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
-    const auto mesh = flatGrid(3.0, 3, Qm, pm);
-    const Vec3 n = Qm * Vec3::UnitZ();
-    const Vec3 c =
-        pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
-    const Body body = placed(b, c, randomRotation(rng));
+    const FlatScene scene = randomFlatScene(rng, b, 3);
+    const Body& body = scene.body;
     const Mat3 R = rotationOf(body);
     std::vector<SpringPart> parts;
-    for (const WallTriangle& t : mesh) parts.push_back(triangleSprings(body, R, t));
+    for (const WallTriangle& t : scene.mesh) parts.push_back(triangleSprings(body, R, t));
     const ContactResult m = springContact(body, mergeSprings(parts));
-    const ContactResult p = planeSpringContact(body, PlaneWall{pm, n});
+    const ContactResult p = planeSpringContact(body, PlaneWall{scene.point, scene.normal});
     ASSERT_EQ(m.colliding(), p.colliding());
     if (!p.colliding()) continue;
     EXPECT_NEAR(m.overlap, p.overlap, 1e-12);
@@ -93,12 +103,9 @@ TEST(TriangleWall, FacetSpringsAreTheSumOfTheTriangles) {
   std::mt19937_64 rng(7);
   const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
   for (int trial = 0; trial < 200; ++trial) {
-    const Quat Qm = randomRotation(rng);
-    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
-    const auto mesh = flatGrid(3.0, 4, Qm, pm);
-    const Vec3 c =
-        pm + Qm * Vec3(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5), uniform(rng, 0.05, 0.6));
-    const Body body = placed(b, c, randomRotation(rng));
+    const FlatScene scene = randomFlatScene(rng, b, 4);
+    const Body& body = scene.body;
+    const auto& mesh = scene.mesh;
     std::vector<Vec3> arms;
     cornerArms(body, rotationOf(body), arms);
     std::vector<SpringPart> parts;
