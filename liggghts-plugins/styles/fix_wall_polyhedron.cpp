@@ -11,6 +11,7 @@
 #include "idem/narrowphase/narrowphase.h"
 #include "idem/narrowphase/walls.h"
 #include "idem/shape/particle_size.h"
+#include "mesh_wall_triangles.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -75,4 +76,61 @@ double FixWallPolyhedron::particleSize(int i) const {
     templateSieve_.assign(shapes_->templateCount(), -1.0);
   if (templateSieve_[t] < 0.0) templateSieve_[t] = idem::shape::squareSieveSize(shapes_->unitShape(t));
   return templateSieve_[t] * shapes_->equivalentDiameter(i);
+}
+
+void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
+  if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::meshContacts(i, out);
+  np::Body body;
+  body.shape = &shapes_->scaledShape(i);
+  const double* q = shapes_->quaternion(i);
+  body.pose.position = toVec3(atom->x[i]);
+  body.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
+  const np::Mat3 R = np::rotationOf(body);
+  const BodyState state{body.pose.position, toVec3(atom->v[i]), toVec3(atom->omega[i]),
+                        atom->rmass[i]};
+  const double L = shapes_->equivalentDiameter(i);
+  auto add = [&](const np::ContactResult& r, int k, const Facet* facet) {
+    const auto& cand = mesh().candidate(k);
+    const auto c = np::makeWallContact(r, state, L, mesh().velocityAt(cand, r.contactPoint));
+    if (!c) return;
+    out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand)});
+    if (!facet) return;
+    MeshContact& added = out.back();
+    for (int m : facet->candidates)
+      if (added.memberCount < MeshContact::kMembers)
+        added.members[added.memberCount++] = mesh().key(mesh().candidate(m));
+  };
+  const np::Tolerances tolerances;
+  const double sameDirection = std::cos(tolerances.featureAngle);
+  int nFacets = 0;
+  np::cornerArms(body, R, arms_);
+  for (int k = mesh().firstCandidate(i); k < mesh().lastCandidate(i); ++k) {
+    const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
+    if (np::reachesActiveFeature(body, t)) {
+      if (const auto feature = np::triangleFeatureContact(body, R, t, tolerances)) {
+        if (feature->colliding()) add(*feature, k, nullptr);
+        continue;
+      }
+    }
+    int g = 0;  // the facet of this triangle's plane, else a new one
+    while (g < nFacets && !np::onFacetPlane(facets_[g].springs, t, sameDirection, 1e-3 * L)) ++g;
+    if (g == nFacets) {
+      if (++nFacets > static_cast<int>(facets_.size())) facets_.emplace_back();
+      np::beginFacet(facets_[g].springs, body, arms_, t);
+      facets_[g].candidates.clear();
+      facets_[g].main = -1;
+      facets_[g].mainCount = 0;
+    }
+    Facet& f = facets_[g];
+    const int taken = np::addTriangle(f.springs, body, arms_, t);
+    if (taken == 0) continue;
+    f.candidates.push_back(k);
+    if (taken > f.mainCount) f.main = k, f.mainCount = taken;  // the key: most corners
+  }
+  for (int g = 0; g < nFacets; ++g) {
+    const Facet& f = facets_[g];
+    if (f.main < 0) continue;
+    const np::ContactResult r = np::springContact(body, f.springs.sum, tolerances);
+    if (r.colliding()) add(r, f.main, &f);
+  }
 }

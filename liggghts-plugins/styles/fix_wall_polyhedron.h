@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fix_wall_hertz_mindlin.h"
+#include "idem/narrowphase/triangle_wall.h"
 
 namespace LAMMPS_NS {
 
@@ -28,10 +29,19 @@ class FixWallPolyhedron : public FixWallHertzMindlin {
   bool contactOf(int i, const idem::contact::Vec3& point, const idem::contact::Vec3& normal,
                  idem::contact::Contact& contact) override;
   double particleSize(int i) const override;
+  void meshContacts(int i, std::vector<MeshContact>& out) override;
 
  private:
   FixPolyhedronShapes* shapes_ = nullptr;
-  mutable std::vector<double> templateSieve_;  // square-channel size of each unit template
+  mutable std::vector<double> templateSieve_;
+  struct Facet {  // the corner springs of one atom on one plane of a mesh: one contact
+    idem::narrowphase::FacetSprings springs;
+    std::vector<int> candidates;   // the triangles holding its corners
+    int main = -1, mainCount = 0;  // the one holding most (the history key)
+  };
+  std::vector<Facet> facets_;                  // reused
+  std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k  //
+                                               // square-channel size of each unit template
 };
 
 }  // namespace LAMMPS_NS
