@@ -15,9 +15,8 @@ export IDEMFOAM="${IDEMFOAM:-$BUILD/foam-coupler/openfoam/solvers/idemFoam/idemF
 export IDEM_SEGMENT_TOOL="${IDEM_SEGMENT_TOOL:-$BUILD/foam-coupler/launcher/idem-segment}"
 export WM_PROJECT_DIR=/usr/share/openfoam OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export IDEM_SOURCE_DIR="$SRC"
-for exe in "$LIGGGHTS_IDEM" "$IDEMFOAM" "$IDEM_SEGMENT_TOOL"; do
-    [ -x "$exe" ] || { echo "run.sh: missing $exe (build the project: cmake --build $BUILD)" >&2; exit 2; }
-done
+# (idemFoam and idem-segment: checked by tradeoff.py when a selected knob runs coupled cases)
+[ -x "$LIGGGHTS_IDEM" ] || { echo "run.sh: missing $LIGGGHTS_IDEM (build the project: cmake --build $BUILD)" >&2; exit 2; }
 export TRADE_WORKDIR="${TRADE_WORKDIR:-$(mktemp -d /tmp/tradeoff.XXXX)}"
 mkdir -p "$TRADE_WORKDIR/dem"
 export TRADE_RESULTS="${TRADE_RESULTS:-$HERE/results}"

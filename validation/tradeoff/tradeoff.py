@@ -84,13 +84,13 @@ def steps_of(tag):
     return sum(int(m) for m in re.findall(r"for (\d+) steps with", text))
 
 
-def scene_pack(tag, kind="polyhedron", nc=25, ar=1.0, **var):
-    """Pour NP_PACK grains (L = 5 mm) into the paper's 50 mm cylinder, settle under gravity.
-    Error measure: porosity of the central sub-volume (Monte-Carlo on the true shapes)."""
+def scene_pack(tag, kind="polyhedron", nc=25, ar=1.0, tsettle=TSETTLE, **var):
+    """Pour NP_PACK grains (L = 5 mm) into the paper's 50 mm cylinder, settle under gravity for
+    tsettle. Error measure: porosity of the central sub-volume (Monte-Carlo on the true shapes)."""
     var.setdefault("DT", 2.0e-5)
     final = os.path.join(WORK, "dem", tag + ".final")
     try:
-        p = vp.pack(tag, kind, nc, ar, NP_PACK, 0.025, L_GRAIN, TSETTLE, **var)
+        p = vp.pack(tag, kind, nc, ar, NP_PACK, 0.025, L_GRAIN, tsettle, **var)
     except ValueError:
         if os.path.exists(final) and "ITEM: NUMBER OF ATOMS\n0\n" in open(final).read():
             return dict(failed="unstable: every grain lost")
@@ -110,12 +110,144 @@ def scene_impact(tag, kind="polyhedron", nc=25, ar=1.0, **var):
     """12 grains thrown at a plane at 45 degrees (v_z = -0.5, v_x = 0.5 m/s), no gravity, in
     random orientations. Error measures: mean normal restitution and mean rebound angle."""
     var.setdefault("DT", 2.0e-6)
+    var.pop("tsettle", None)     # the packing's, in a knob's settings shared by both scenes
     r = vp.impact(tag, kind, nc, ar, VX=0.5, **var)
     if r is None:
         return None
     return dict(metrics={"restitution": float(np.mean(r["e"])),
                          "rebound_angle_deg": float(np.mean(r["rebound_angle_deg"]))},
                 sim_time=0.02, particles=12)
+
+
+# ---------------------------------------------------------------- contact-law scenes
+# validation/contact's Chung & Ooi scenes (in/sphere_wall.in, in/sphere_sphere.in), case
+# builders, runner and rigid-body theory, run with the configuration it checks against that
+# theory (limitForce on, restitutionMapping exact) and the tangential law of the setting.
+# One particle (pair) per run: their cost is start-up, not the contact law's.
+sys.path.insert(0, os.path.join(ROOT, "validation/contact"))
+import analyse as ca         # noqa: E402
+
+CONTACT_CONFIG = "idem_limit"
+T4_ANGLES = [10.0, 20.0, 60.0] if QUICK else [5.0, 10.0, 15.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0]
+FORCE_HISTORY_ANGLES = (10.0, 20.0)      # stick / micro-slip: the F_t history over the contact
+T6_X = [0.4, 1.4, 5.0] if QUICK else [0.2, 0.4, 0.7, 1.0, 1.4, 2.1, 3.0, 5.0, 10.0, 21.0]
+T7_I = [3, 9, 15] if QUICK else [1, 3, 5, 7, 9, 11, 13, 15, 17]
+CYCLE_AMPS = [0.1, 0.4, 1.0] if QUICK else [0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 1.0, 1.5]
+
+
+def contact_runner(tag):
+    return ca.Runner(os.environ["LIGGGHTS_EXE"], "/usr/bin/liggghts", os.path.join(WORK, "contact", tag))
+
+
+def sliding(s0, em, vn, mu):
+    """validation/contact's gross-sliding criterion (clear of the stick/slip transition)."""
+    return abs(s0) >= ca.SLIDE_MARGIN * 3.5 * mu * (1 + em) * vn
+
+
+def scene_oblique(tag, TANG="mindlin_deresiewicz", TDAMP="on", **_):
+    """Chung & Ooi tests 4 (Al oxide, 3.9 m/s, angle 5-80 deg), 6 (Al alloy sphere with spin on
+    a plane), 7 (two Al alloy spheres spinning in the same sense) and 8 (Al alloy sphere with
+    spin on a free sphere of 5 R). Curves: tangential restitution v_t'/v_t and rebound spin
+    against the angle (4), beta = -V_s'/V_s against R w0/V_n (6, 8), v_1z' against w0 (7),
+    the tangential force F_t / (mu max F_n) over the normalised contact time (4 at 10 and 20
+    deg). Theory: the rigid-body result at the gross-sliding points."""
+    run = contact_runner(tag)
+    law = dict(tangential=TANG, tangential_damping=TDAMP)
+    M, T, X = {}, {}, {}
+    sim = [0.0]
+
+    def wall(name, mat, R, vn, vt, wy, e, mu):
+        var, info = ca.wall_case(mat, R, vn, vt=vt, wy=wy, e=e, mu=mu)
+        s = ca.wall_series(run.run("sphere_wall", name, CONTACT_CONFIG, dict(var, **law)), info)
+        ca.contact_stats(s, info["dt"])
+        sim[0] += var["nsteps"] * var["dt"]
+        em = s["vz"][-1] / vn
+        return s, em, ca.rigid_body_wall(vn, vt - R * wy, vt, wy, R, em, mu)
+
+    def pair(name, R2, v2x, w1y, w2y, e=0.5, mu=0.4, vn=0.2):
+        var, info = ca.pair_case("al_alloy", "al_alloy", 0.1, R2, vn, v2x, w1y=w1y, w2y=w2y, e=e, mu=mu)
+        s = ca.pair_series(run.run("sphere_sphere", name, CONTACT_CONFIG, dict(var, **law)), info)
+        ca.contact_stats(s, info["dt"])
+        sim[0] += var["nsteps"] * var["dt"]
+        a1, b1 = s["a"][-1], s["b"][-1]
+        em = (b1[ca.VX] - a1[ca.VX]) / info["vn"]
+        th = ca.rigid_body_pair(info, em)
+        s1 = (a1[ca.VZ] - info["R1"] * a1[ca.WY]) - (b1[ca.VZ] + info["R2"] * b1[ca.WY])
+        s1_th = (th["v1z"] - info["R1"] * th["w1y"]) - (th["v2z"] + info["R2"] * th["w2y"])
+        return a1, th, s1, s1_th, sliding(th["s0"], em, info["vn"], mu)
+
+    def add(m, x, v, th=float("nan")):
+        X.setdefault(m, []).append(x); M.setdefault(m, []).append(float(v)); T.setdefault(m, []).append(float(th))
+
+    V, R, e, mu = 3.9, 0.0025, 0.98, 0.092
+    for th in T4_ANGLES:
+        vn, vt = V * math.cos(math.radians(th)), V * math.sin(math.radians(th))
+        s, em, (vt_th, w_th, _) = wall("t4_%g" % th, "al_oxide", R, vn, vt, 0.0, e, mu)
+        sl = sliding(vt, em, vn, mu)
+        add("t4_tangential_restitution", th, s["vx"][-1] / vt, vt_th / vt if sl else float("nan"))
+        add("t4_rebound_spin", th, s["wy"][-1], w_th if sl else float("nan"))
+        if th in FORCE_HISTORY_ANGLES:
+            on = s["overlap"] > 0
+            tn = (s["t"][on] - s["t"][on][0]) / (s["t"][on][-1] - s["t"][on][0])
+            ft = -s["ft"][on] / (mu * s["fn"][on].max())
+            for g in np.linspace(0.0, 1.0, 41):
+                add("t4_force_history_%gdeg" % th, float(g), np.interp(g, tn, ft))
+    R, vn, e, mu = 0.1, 0.2, 0.5, 0.4
+    for x in T6_X:
+        wy = -x * vn / R
+        s, em, (vt_th, w_th, _) = wall("t6_%g" % x, "al_alloy", R, vn, 0.0, wy, e, mu)
+        s0, s1 = x * vn, s["vx"][-1] - R * s["wy"][-1]
+        add("t6_beta", x, -s1 / s0, -(vt_th - R * w_th) / s0 if sliding(s0, em, vn, mu) else float("nan"))
+    for i in T7_I:
+        w0 = 2.0 * math.tan(math.radians(5.0 * i))
+        a1, th, _, _, sl = pair("t7_%d" % i, 0.1, -0.2, w0, w0)
+        add("t7_v1z", w0, a1[ca.VZ], th["v1z"] if sl else float("nan"))
+    for x in T6_X:
+        _, th, s1, s1_th, sl = pair("t8_%g" % x, 0.5, 0.0, -x * 0.2 / 0.1, 0.0)
+        add("t8_beta", x, -s1 / th["s0"], -s1_th / th["s0"] if sl else float("nan"))
+    return dict(metrics=M, theory=T, x=X, sim_time=sim[0], particles=1)
+
+
+scene_oblique.single_particle = True
+
+
+def masing_loop(amp):
+    """Mindlin-Deresiewicz under Masing's rules, displacement-controlled cycle of amplitude
+    amp (in units of the full-slip displacement s_t,max, eq. 14) at constant normal load P:
+    energy dissipated per cycle / (mu P s_t,max) and force amplitude / (mu P). Virgin curve
+    F/(mu P) = 1 - (1 - s/s_max)^{3/2} (eq. 12), the branches twice its size."""
+    f = lambda d: 1.0 - (1.0 - np.minimum(d, 1.0)) ** 1.5      # noqa: E731
+    d = np.linspace(-amp, amp, 4001)
+    ta = float(f(amp))
+    upper, lower = ta - 2.0 * f((amp - d) / 2.0), -ta + 2.0 * f((d + amp) / 2.0)
+    return abs(float(np.trapz(upper - lower, d))), ta
+
+
+def scene_cycle(tag, TANG="mindlin_deresiewicz", TDAMP="on", **_):
+    """in/tangential_cycle.in: two Al alloy spheres (R = 10 mm) at a fixed overlap of 10 um, one
+    moved tangentially by A sin(2 pi t / 100 s), A = amp x s_t,max, for 1.25 cycles (e = 0.5, mu = 0.4).
+    Curves against amp: the energy dissipated in the last full cycle / (mu P s_t,max) and the
+    tangential force amplitude / (mu P); theory: Mindlin-Deresiewicz with Masing's rules."""
+    run = contact_runner(tag)
+    R, DN, e, mu, per = 0.01, 1e-5, 0.5, 0.4, 100.0     # slow: the dashpot's share < 1e-3 of the loop
+    m = ca.MAT["al_alloy"]
+    P = 4.0 / 3.0 * ca.reduced_modulus(m, m) * math.sqrt(R / 2) * DN ** 1.5
+    smax = mu * DN / (2 * (1 - m["nu"]) / (2 - m["nu"]))            # eq. 14
+    n = 2000                                                          # steps per cycle
+    M, T, X = {}, {}, {}
+    for amp in CYCLE_AMPS:
+        var = dict(R=R, E=m["E"], nu=m["nu"], rho=m["rho"], e=e, mu=mu, DN=DN, A=amp * smax, PERIOD=per,
+                   dt=per / n, nsteps=n * 5 // 4, tangential=TANG, tangential_damping=TDAMP)
+        d = run.run(os.path.join(HERE, "in", "tangential_cycle"), "cycle_%g" % amp, CONTACT_CONFIG, var)
+        z, f = d[2][n // 4:, ca.Z], -d[2][n // 4:, ca.FZ]     # the force that moves sphere 2
+        w, ta = masing_loop(amp)
+        for k, v, t in (("cycle_energy", abs(np.trapz(f, z)) / (mu * P * smax), w),
+                        ("cycle_force_amplitude", 0.5 * (f.max() - f.min()) / (mu * P), ta)):
+            X.setdefault(k, []).append(amp); M.setdefault(k, []).append(float(v)); T.setdefault(k, []).append(t)
+    return dict(metrics=M, theory=T, x=X, sim_time=1.25 * per * len(CYCLE_AMPS), particles=1)
+
+
+scene_cycle.single_particle = True
 
 
 # ---------------------------------------------------------------- coupled scenes
@@ -188,6 +320,9 @@ def scene_settling(tag, every=100, implicit="yes", drag="HuilinGidaspow"):
     return dict(metrics={"settling_velocity": float(-vz[sel].mean())}, sim_time=0.3, particles=1)
 
 
+scene_settling.coupled = True
+
+
 BED_MU, BED_RHO, BED_D, BED_N = 1e-3, 1000.0, 0.003, 1 - math.pi / 6
 
 
@@ -218,6 +353,9 @@ def scene_bed(tag, cell_mm=6.0, voidfraction="divided", drag="HuilinGidaspow"):
                 info="n mean %.4f, min %.4f, max %.4f (exact %.4f)" % (n.mean(), n.min(), n.max(), BED_N))
 
 
+scene_bed.coupled = True
+
+
 def scene_water_entry(tag, area="projected", ar=1.5):
     """validation/coupling/water-entry: one 30 mm polyhedron (AR, 25 corners) released in a
     water column. Error measure: the mean fall speed over 0.4-0.6 s (terminal; validation/coupling
@@ -241,6 +379,9 @@ def scene_water_entry(tag, area="projected", ar=1.5):
     if a[-1, 0] < 0.6:
         return dict(failed="the grain fell out of the column before t = 0.6 s")
     return dict(metrics={"fall_speed": float(-a[sel, 1].mean())}, sim_time=0.8, particles=1)
+
+
+scene_water_entry.coupled = True
 
 
 def scene_suffusion(tag, **over):
@@ -272,6 +413,9 @@ def scene_suffusion(tag, **over):
     return dict(metrics={"permeable_share": float(last["permeable"]) / ins, "out_share": float(last["below_bottom_filter"]) / ins,
                          "porosity": por}, sim_time=float(last["t"]), particles=n,
                 info="inserted %d, lost %s" % (ins, last["lost"]))
+
+
+scene_suffusion.coupled = True
 
 
 # ---------------------------------------------------------------- the knobs
@@ -319,6 +463,13 @@ def knobs():
     K.append(dict(name="drag_area", title="drag on the projected area A' vs the equivalent sphere (one AR 1.5 polyhedron falling in water)",
                   ref="projected", settings=[("projected", dict(area="projected")), ("sphere", dict(area="sphere"))],
                   scenes=[scene_water_entry]))
+    # spheres are cheap: a longer settling time, so that the start-up does not dominate the cost
+    sph = dict(kind="sphere", tsettle=0.3 if QUICK else 1.0)
+    tl = [("mindlin_deresiewicz", dict(TANG="mindlin_deresiewicz")), ("history", dict(TANG="history")),
+          ("history + tangential_damping off", dict(TANG="history", TDAMP="off"))]
+    K.append(dict(name="tangential_law", title="tangential law of hertz/mindlin (spheres; the paper: Mindlin-Deresiewicz)",
+                  ref="mindlin_deresiewicz", settings=[(l, dict(p, **sph)) for l, p in tl],
+                  scenes=[scene_oblique, scene_cycle, scene_pack, scene_impact], noise=sph))
     if not QUICK:
         K.append(dict(name="suffusion_coupling_interval", title="coupling interval on the suffusion mini scene (spheres; DEM step 2e-5 s)",
                       ref="CFDEVERY 10", settings=[("CFDEVERY %d" % e, dict(CFDEVERY=e)) for e in (10, 20, 50, 100)],
@@ -429,9 +580,12 @@ def run_knob(k):
                 row.update(res["metrics"])
                 for m, v in res.get("theory", {}).items():
                     row[m + "_theory"] = v
+                for m, v in res.get("x", {}).items():
+                    row[m + "_x"] = v
                 row["info"] = res.get("info", "")
             print("  %-24s %-10s %s cpu %.1f s, %.0f MB, %s (%.0f s)" % (label, row["scene"], "ok " if ok else "FAILED " + row["info"],
-                  cpu, rss, ", ".join("%s %.6g" % (m, v) for m, v in (res or {}).get("metrics", {}).items()),
+                  cpu, rss, ", ".join("%s %s" % (m, "curve" if isinstance(v, list) else "%.6g" % v)
+                                      for m, v in (res or {}).get("metrics", {}).items()),
                   time.time() - t0), flush=True)
             rows.append(row)
     # errors against the reference setting of the same scene
@@ -439,15 +593,33 @@ def run_knob(k):
         ref = next((q for q in rows if q["setting"] == k["ref"] and q["scene"] == r["scene"]), None)
         for m in METRICS.get(r["scene"], []):
             if r.get("ok") and ref and ref.get("ok") and m in r:
-                # relative; against a reference of 0 (e.g. no fine out of the bottom) absolute
-                r[m + "_err"] = abs(r[m] - ref[m]) / abs(ref[m]) if ref[m] != 0 else abs(r[m])
-                if m + "_theory" in r:
-                    r[m + "_err_theory"] = abs(r[m] - r[m + "_theory"]) / abs(r[m + "_theory"])
+                r[m + "_err"] = rel_err(r[m], ref[m])
+                if m + "_theory" in r and rel_err(r[m], r[m + "_theory"]) is not None:
+                    r[m + "_err_theory"] = rel_err(r[m], r[m + "_theory"])
     return rows
 
 
+def rel_err(v, ref):
+    """|v - ref| / |ref|, absolute against a reference of 0 (e.g. no fine out of the bottom).
+    Curves (lists over the same abscissae): the largest deviation over the points where ref is
+    defined / the largest |ref| there; None where ref is nowhere defined."""
+    if isinstance(ref, list):
+        v, ref = np.asarray(v, float), np.asarray(ref, float)
+        ok = np.isfinite(ref)
+        return float(np.abs(v[ok] - ref[ok]).max() / np.abs(ref[ok]).max()) if ok.any() else None
+    return abs(v - ref) / abs(ref) if ref != 0 else abs(v)
+
+
 METRICS = {"pack": ["porosity"], "impact": ["restitution", "rebound_angle_deg"], "settling": ["settling_velocity"],
-           "bed": ["dPdL"], "water_entry": ["fall_speed"], "suffusion": ["permeable_share", "out_share", "porosity"]}
+           "bed": ["dPdL"], "water_entry": ["fall_speed"], "suffusion": ["permeable_share", "out_share", "porosity"],
+           "oblique": ["t4_tangential_restitution", "t4_rebound_spin", "t6_beta", "t7_v1z", "t8_beta"] +
+                      ["t4_force_history_%gdeg" % a for a in FORCE_HISTORY_ANGLES],
+           "cycle": ["cycle_energy", "cycle_force_amplitude"]}
+
+
+def cell(v):
+    """A CSV cell: a curve (list) is written out in <knob>_curves.csv."""
+    return "curve" if isinstance(v, list) else v
 
 
 def write_knob(k, rows):
@@ -459,9 +631,12 @@ def write_knob(k, rows):
         w = csv.writer(f)
         w.writerow(cols + extra + ["info"])
         for r in rows:
-            w.writerow([r.get(c, "") for c in cols + extra + ["info"]])
-    scenes = [s.__name__[6:] for s in k["scenes"]]
+            w.writerow([cell(r.get(c, "")) for c in cols + extra + ["info"]])
+    write_curves(k, rows)
+    scenes = [s.__name__[6:] for s in k["scenes"] if not getattr(s, "single_particle", False)]
     panels = [(s, m) for s in scenes for m in METRICS[s]]
+    if not panels:
+        return
     fig, axs = plt.subplots(1, len(panels), figsize=(4.8 * len(panels), 4), squeeze=False)
     for ax, (s, m) in zip(axs[0], panels):
         pts = [r for r in rows if r["scene"] == s and r.get("ok") and m + "_err" in r]
@@ -481,6 +656,40 @@ def write_knob(k, rows):
     plt.close(fig)
 
 
+def write_curves(k, rows):
+    """The curve measures of a knob: <knob>_curves.csv (every point, with the theory where
+    there is one) and <knob>_curves.png (one panel per curve, every setting, theory dashed)."""
+    cur = [(r, m) for r in rows if r.get("ok") for m in METRICS[r["scene"]] if isinstance(r.get(m), list)]
+    if not cur:
+        return
+    with open(os.path.join(RES, k["name"] + "_curves.csv"), "w", newline="") as f:
+        f.write("# %s\n# %s; reference setting: %s\n" % (STAMP.replace("\n", "; "), k["title"], k["ref"]))
+        w = csv.writer(f)
+        w.writerow(["setting", "scene", "measure", "x", "value", "theory"])
+        for r, m in cur:
+            for x, v, t in zip(r[m + "_x"], r[m], r.get(m + "_theory", [float("nan")] * len(r[m]))):
+                w.writerow([r["setting"], r["scene"], m, "%.6g" % x, "%.8g" % v, "" if not np.isfinite(t) else "%.8g" % t])
+    ms = list(dict.fromkeys(m for _, m in cur))
+    nc = 3
+    fig, axs = plt.subplots((len(ms) + nc - 1) // nc, nc, figsize=(5 * nc, 3.6 * ((len(ms) + nc - 1) // nc)), squeeze=False)
+    for ax, m in zip(axs.flat, ms):
+        for i, (r, _) in enumerate([c for c in cur if c[1] == m]):
+            ax.plot(r[m + "_x"], r[m], ["o-", "s--", "^:"][i % 3], mfc="none", ms=4, label=r["setting"])
+            if i == 0 and m + "_theory" in r:
+                ax.plot(r[m + "_x"], r[m + "_theory"], "k--", lw=1, label=CURVE_THEORY.get(r["scene"], "theory"))
+        ax.set_title(m, fontsize=9); ax.grid(alpha=0.3)
+    for ax in list(axs.flat)[len(ms):]:
+        ax.axis("off")
+    axs.flat[0].legend(fontsize=7)
+    fig.suptitle(k["title"] + " - curve measures\n" + STAMP.replace("\n", "; "), fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RES, k["name"] + "_curves.png"), dpi=100)
+    plt.close(fig)
+
+
+CURVE_THEORY = {"oblique": "rigid body, gross sliding", "cycle": "Mindlin-Deresiewicz + Masing"}
+
+
 def summary(all_rows, K, noise, model_rows=None):
     md = ["# Trade study: cost against accuracy per knob", "", "```", STAMP, "```", "",
           "Cost = CPU seconds of all processes of a run / (simulated seconds x particles); error = relative",
@@ -497,7 +706,18 @@ def summary(all_rows, K, noise, model_rows=None):
         if not rows:
             continue
         md += ["## %s" % k["title"], "", "[%s.csv](%s.csv), [%s.png](%s.png)" % (k["name"], k["name"], k["name"], k["name"]), ""]
-        for s in [s.__name__[6:] for s in k["scenes"]]:
+        if os.path.exists(os.path.join(RES, k["name"] + "_curves.csv")):
+            md += ["Curves: [%s_curves.csv](%s_curves.csv), [%s_curves.png](%s_curves.png); the error of a curve is its"
+                   % ((k["name"],) * 4), "largest deviation from the reference (theory) curve / the largest |value| of that curve.", ""]
+        kn = k.get("noise_floor")
+        if kn:
+            md += ["Noise floor of this knob's packing (reference setting, insertion seeds %s): porosity %s,"
+                   % (", ".join(str(x) for x in kn["seeds"]), ", ".join("%.5g" % x for x in kn["values"])),
+                   "relative spread %.2f %%; cost %s, relative spread %.1f %% (CPU time of the same run on the shared machine)."
+                   % (100 * kn["spread"], ", ".join("%.3g" % x for x in kn["costs"]), 100 * kn["cost_spread"]), ""]
+        kn = kn or noise
+        for sc in k["scenes"]:
+            s, single = sc.__name__[6:], getattr(sc, "single_particle", False)
             ms = METRICS[s]
             hdr = ["setting", "cost", "peak MB"] + ["%s" % m for m in ms] + ["err %s" % m for m in ms]
             has_theory = any(m + "_err_theory" in r for r in rows for m in ms)
@@ -510,22 +730,27 @@ def summary(all_rows, K, noise, model_rows=None):
                 if not r.get("ok"):
                     md.append("| %s | failed: %s | %.0f |" % (name, r.get("info", ""), r["peak_rss_MB"]) + " |" * (len(hdr) - 3))
                     continue
-                cells = [name, "%.3g" % r["cost"], "%.0f" % r["peak_rss_MB"]] + ["%.5g" % r[m] for m in ms] + \
+                cells = [name, "n/a (1 particle)" if single else "%.3g" % r["cost"], "%.0f" % r["peak_rss_MB"]] + \
+                        ["curve" if isinstance(r[m], list) else "%.5g" % r[m] for m in ms] + \
                         ["%.2f %%" % (100 * r[m + "_err"]) if m + "_err" in r else "" for m in ms]
                 if has_theory:
-                    cells += ["; ".join("%.2f %%" % (100 * r[m + "_err_theory"]) for m in ms if m + "_err_theory" in r)]
+                    cells += ["; ".join("%s %.2f %%" % (m if len(ms) > 1 else "", 100 * r[m + "_err_theory"])
+                                        for m in ms if m + "_err_theory" in r)]
                 md.append("| " + " | ".join(cells) + " |")
             md.append("")
             for m in ms:
                 best = []
                 for tol in (0.01, 0.05, 0.10):
-                    if s == "pack" and noise and tol < noise["spread"]:
-                        best.append("%g %%: not resolvable (noise floor %.1f %%)" % (100 * tol, 100 * noise["spread"]))
+                    if s == "pack" and kn and tol < kn["spread"]:
+                        best.append("%g %%: not resolvable (noise floor %.1f %%)" % (100 * tol, 100 * kn["spread"]))
                         continue
                     ok = [r for r in sr if r.get("ok") and m + "_err" in r and r[m + "_err"] <= tol]
+                    if single:   # cost not meaningful: which settings stay within
+                        best.append("%g %%: %s" % (100 * tol, ", ".join(r["setting"] for r in ok) or "–"))
+                        continue
                     b = min(ok, key=lambda r: r["cost"]) if ok else None
                     best.append("%g %%: %s" % (100 * tol, ("%s (%.3g)" % (b["setting"], b["cost"])) if b else "–"))
-                md.append("- cheapest within %s for `%s`" % (", ".join(best), m))
+                md.append("- %s %s for `%s`" % ("settings within" if single else "cheapest within", ", ".join(best), m))
             md.append("")
     if model_rows:
         md += ["## A scene pays only for what it asks for", "", "[model_only.csv](model_only.csv)", "",
@@ -547,27 +772,44 @@ def summary(all_rows, K, noise, model_rows=None):
     open(os.path.join(RES, "summary.md"), "w").write("\n".join(md) + "\n")
 
 
+def noise_floor(**var):
+    """The packing scene with the setting var and three insertion seeds: the porosity's relative
+    spread (and the cost's)."""
+    seeds = [32452843, 49979687, 67867979]
+    por, cost = [], []
+    for s in seeds:
+        key = repr(("noise", s, NP_PACK) + ((tuple(sorted(var.items())),) if var else ()))
+        tag = "noise_seed%d%s" % (s, "".join("_" + str(v) for _, v in sorted(var.items())))
+        if key not in RESULTS_SEEN:
+            RESULTS_SEEN[key] = (tag,) + measured(scene_pack, tag, SEED=s, **var)
+            save_cache()
+        _, r, cpu, _ = RESULTS_SEEN[key]
+        if r and "metrics" in r:
+            por.append(r["metrics"]["porosity"])
+            cost.append(cpu / (r["sim_time"] * r["particles"]))
+    if len(por) < 2:
+        return None
+    n = dict(seeds=seeds, values=por, spread=(max(por) - min(por)) / np.mean(por),
+             costs=cost, cost_spread=(max(cost) - min(cost)) / np.mean(cost))
+    print("noise floor %s: porosity %s, relative spread %.4f; cost spread %.4f" % (var, por, n["spread"], n["cost_spread"]), flush=True)
+    return n
+
+
 def main():
     t0 = time.time()
     K = [k for k in knobs() if ONLY is None or k["name"] in ONLY]
+    if any(getattr(sc, "coupled", False) for k in K for sc in k["scenes"]):
+        for exe in (os.environ["IDEMFOAM"], os.environ["IDEM_SEGMENT_TOOL"]):
+            if not os.access(exe, os.X_OK):
+                sys.exit("tradeoff: missing %s, which the coupled knobs need (build the project)" % exe)
     all_rows = []
     noise = None
     if not QUICK and (ONLY is None or "noise" in ONLY or "shape_resolution" in ONLY):
-        seeds = [32452843, 49979687, 67867979]
-        por = []
-        for s in seeds:
-            key = repr(("noise", s, NP_PACK))
-            if key not in RESULTS_SEEN:
-                RESULTS_SEEN[key] = ("noise_seed%d" % s,) + measured(scene_pack, "noise_seed%d" % s, SEED=s)
-                save_cache()
-            r = RESULTS_SEEN[key][1]
-            if r:
-                por.append(r["metrics"]["porosity"])
-        if len(por) > 1:
-            noise = dict(seeds=seeds, values=por, spread=(max(por) - min(por)) / np.mean(por))
-            print("noise floor: porosity %s, relative spread %.4f" % (por, noise["spread"]), flush=True)
+        noise = noise_floor()
     for k in K:
         print("knob %s (reference %s)" % (k["name"], k["ref"]), flush=True)
+        if not QUICK and "noise" in k:
+            k["noise_floor"] = noise_floor(**k["noise"])
         rows = run_knob(k)
         write_knob(k, rows)
         all_rows += rows
@@ -588,7 +830,7 @@ def main():
         cols = sorted({c for r in all_rows for c in r})
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
-        w.writerows(all_rows)
+        w.writerows({c: cell(v) for c, v in r.items()} for r in all_rows)
     failed = [r for r in all_rows if not r.get("ok")]
     print("trade study: %d runs, %d failed (listed in summary.md), %.0f s" % (len(all_rows), len(failed), time.time() - t0))
 
