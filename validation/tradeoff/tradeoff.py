@@ -469,7 +469,7 @@ def knobs():
           ("history + tangential_damping off", dict(TANG="history", TDAMP="off"))]
     K.append(dict(name="tangential_law", title="tangential law of hertz/mindlin (spheres; the paper: Mindlin-Deresiewicz)",
                   ref="mindlin_deresiewicz", settings=[(l, dict(p, **sph)) for l, p in tl],
-                  scenes=[scene_oblique, scene_cycle, scene_pack, scene_impact], noise=sph))
+                  scenes=[scene_oblique, scene_cycle, scene_pack, scene_impact], noise=sph, cost_repeats=2))
     if not QUICK:
         K.append(dict(name="suffusion_coupling_interval", title="coupling interval on the suffusion mini scene (spheres; DEM step 2e-5 s)",
                       ref="CFDEVERY 10", settings=[("CFDEVERY %d" % e, dict(CFDEVERY=e)) for e in (10, 20, 50, 100)],
@@ -676,7 +676,9 @@ def write_curves(k, rows):
         for i, (r, _) in enumerate([c for c in cur if c[1] == m]):
             ax.plot(r[m + "_x"], r[m], ["o-", "s--", "^:"][i % 3], mfc="none", ms=4, label=r["setting"])
             if i == 0 and m + "_theory" in r:
-                ax.plot(r[m + "_x"], r[m + "_theory"], "k--", lw=1, label=CURVE_THEORY.get(r["scene"], "theory"))
+                ax.plot(r[m + "_x"], r[m + "_theory"], "k--x", lw=1, ms=5, label=CURVE_THEORY.get(r["scene"], "theory"))
+        xl, yl = CURVE_LABELS.get(m, ("", m))
+        ax.set_xlabel(xl, fontsize=8); ax.set_ylabel(yl, fontsize=8)
         ax.set_title(m, fontsize=9); ax.grid(alpha=0.3)
     for ax in list(axs.flat)[len(ms):]:
         ax.axis("off")
@@ -688,6 +690,15 @@ def write_curves(k, rows):
 
 
 CURVE_THEORY = {"oblique": "rigid body, gross sliding", "cycle": "Mindlin-Deresiewicz + Masing"}
+CURVE_LABELS = {"t4_tangential_restitution": ("test 4: incident angle [deg]", "tangential restitution $v_t'/v_t$"),
+                "t4_rebound_spin": ("test 4: incident angle [deg]", "rebound spin $\\omega_y'$ [rad/s]"),
+                "t6_beta": ("test 6: $R\\omega_0/V_n$", "$\\beta=-V_s'/V_s$"),
+                "t7_v1z": ("test 7 (same spin sense): $\\omega_0$ [rad/s]", "$v_{1z}'$ [m/s]"),
+                "t8_beta": ("test 8: $R_1\\omega_0/V_n$", "$\\beta=-V_s'/V_s$"),
+                "t4_force_history_10deg": ("test 4, 10 deg: time / contact duration", "$F_t/(\\mu \\max F_n)$"),
+                "t4_force_history_20deg": ("test 4, 20 deg: time / contact duration", "$F_t/(\\mu \\max F_n)$"),
+                "cycle_energy": ("cycle amplitude / $s_{\\tau,max}$", "energy per cycle / $(\\mu P s_{\\tau,max})$"),
+                "cycle_force_amplitude": ("cycle amplitude / $s_{\\tau,max}$", "force amplitude / $(\\mu P)$")}
 
 
 def summary(all_rows, K, noise, model_rows=None):
@@ -716,6 +727,14 @@ def summary(all_rows, K, noise, model_rows=None):
                    "relative spread %.2f %%; cost %s, relative spread %.1f %% (CPU time of the same run on the shared machine)."
                    % (100 * kn["spread"], ", ".join("%.3g" % x for x in kn["costs"]), 100 * kn["cost_spread"]), ""]
         kn = kn or noise
+        cr = k.get("cost_repeats_result")
+        if cr and k["ref"] in cr:
+            ref = min(cr[k["ref"]])
+            md += ["Cost of the packing, %d runs per setting, the settings alternating: minimum, spread ((max - min) / min)"
+                   % len(cr[k["ref"]]), "and the minimum's ratio to the reference's:", "",
+                   "| setting | cost min | spread | min / reference min |", "|---|---|---|---|"]
+            md += ["| %s | %.4g | %.1f %% | %.3f |" % (l, min(c), 100 * (max(c) - min(c)) / min(c), min(c) / ref) for l, c in cr.items()]
+            md.append("")
         for sc in k["scenes"]:
             s, single = sc.__name__[6:], getattr(sc, "single_particle", False)
             ms = METRICS[s]
@@ -795,6 +814,25 @@ def noise_floor(**var):
     return n
 
 
+def cost_repeats(k, rows):
+    """The packing of every setting of knob k run k["cost_repeats"] more times, the settings
+    alternating (so that a change of the shared machine's load hits them alike): per setting
+    the costs of all its packing runs (the first from rows)."""
+    out = {r["setting"]: [r["cost"]] for r in rows if r["scene"] == "pack" and r.get("ok")}
+    for i in range(k["cost_repeats"]):
+        for label, par in k["settings"]:
+            key = repr(("cost", k["name"], label, i, NP_PACK))
+            tag = re.sub(r"[^A-Za-z0-9]+", "_", "%s_costrep%d_%s" % (k["name"], i, label))
+            if key not in RESULTS_SEEN:
+                RESULTS_SEEN[key] = (tag,) + measured(scene_pack, tag, **dict(par))
+                save_cache()
+            _, r, cpu, _ = RESULTS_SEEN[key]
+            if r and "metrics" in r and label in out:
+                out[label].append(cpu / (r["sim_time"] * r["particles"]))
+    print("packing costs, repeated: %s" % out, flush=True)
+    return out
+
+
 def main():
     t0 = time.time()
     K = [k for k in knobs() if ONLY is None or k["name"] in ONLY]
@@ -811,6 +849,8 @@ def main():
         if not QUICK and "noise" in k:
             k["noise_floor"] = noise_floor(**k["noise"])
         rows = run_knob(k)
+        if not QUICK and k.get("cost_repeats"):
+            k["cost_repeats_result"] = cost_repeats(k, rows)
         write_knob(k, rows)
         all_rows += rows
         summary(all_rows, K, noise)
