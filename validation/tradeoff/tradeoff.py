@@ -239,7 +239,10 @@ def scene_cycle(tag, TANG="mindlin_deresiewicz", TDAMP="on", **_):
         var = dict(R=R, E=m["E"], nu=m["nu"], rho=m["rho"], e=e, mu=mu, DN=DN, A=amp * smax, PERIOD=per,
                    dt=per / n, nsteps=n * 5 // 4, tangential=TANG, tangential_damping=TDAMP)
         d = run.run(os.path.join(HERE, "in", "tangential_cycle"), "cycle_%g" % amp, CONTACT_CONFIG, var)
-        z, f = d[2][n // 4:, ca.Z], -d[2][n // 4:, ca.FZ]     # the force that moves sphere 2
+        # the contact's tangential displacement is the sum of v dt over the steps, half a step
+        # ahead of z (a linear spring would otherwise show a loop of pi k A^2 sin(pi / n))
+        z = d[2][n // 4:, ca.Z] + 0.5 * var["dt"] * d[2][n // 4:, ca.VZ]
+        f = -d[2][n // 4:, ca.FZ]                              # the force that moves sphere 2
         w, ta = masing_loop(amp)
         for k, v, t in (("cycle_energy", abs(np.trapz(f, z)) / (mu * P * smax), w),
                         ("cycle_force_amplitude", 0.5 * (f.max() - f.min()) / (mu * P), ta)):
