@@ -288,6 +288,45 @@ def rigid_body_pair(info, e):
                 Jn=Jn, Jt=Jt)
 
 
+
+# --------------------------------------------------------------------------------------
+# Tangential load cycle at constant normal load (in/tangential_cycle.in)
+# --------------------------------------------------------------------------------------
+def masing_loop(amp):
+    """Mindlin-Deresiewicz under Masing's rules, displacement-controlled cycle of amplitude
+    amp (in units of the full-slip displacement s_t,max, eq. 14 of the seed paper) at constant
+    normal load P: energy dissipated per cycle / (mu P s_t,max) and force amplitude / (mu P).
+    Virgin curve F/(mu P) = 1 - (1 - s/s_t,max)^{3/2} (eq. 12), the branches twice its size."""
+    f = lambda d: 1.0 - (1.0 - np.minimum(d, 1.0)) ** 1.5      # noqa: E731
+    d = np.linspace(-amp, amp, 4001)
+    ta = float(f(amp))
+    upper, lower = ta - 2.0 * f((amp - d) / 2.0), -ta + 2.0 * f((d + amp) / 2.0)
+    return abs(float(np.trapz(upper - lower, d))), ta
+
+
+CYCLE = dict(mat="al_alloy", R=0.01, DN=1e-5, e=0.5, mu=0.4, PERIOD=100.0, n=2000)
+
+
+def tangential_cycle(runner, name, model, amp, **law):
+    """Two equal spheres (CYCLE: Al alloy, R = 10 mm) at a fixed overlap of 10 um, sphere 2
+    moved tangentially by A sin(2 pi t / 100 s), A = amp s_t,max (eq. 14), for 1.25 cycles of
+    n steps (slow: the dashpot's share of the loop is < 1e-3). law: -var of the contact model
+    (tangential, tangential_damping). Returns (energy dissipated in the last full cycle /
+    (mu P s_t,max), tangential force amplitude / (mu P)), P the Hertz load."""
+    c = CYCLE
+    m = MAT[c["mat"]]
+    P = 4.0 / 3.0 * reduced_modulus(m, m) * math.sqrt(c["R"] / 2) * c["DN"] ** 1.5
+    smax = c["mu"] * c["DN"] / (2 * (1 - m["nu"]) / (2 - m["nu"]))
+    n, dt = c["n"], c["PERIOD"] / c["n"]
+    var = dict(R=c["R"], E=m["E"], nu=m["nu"], rho=m["rho"], e=c["e"], mu=c["mu"], DN=c["DN"],
+               A=amp * smax, PERIOD=c["PERIOD"], dt=dt, nsteps=n * 5 // 4, **law)
+    d = runner.run("tangential_cycle", name, model, var)
+    # the contact's tangential displacement is the sum of v dt over the steps, half a step
+    # ahead of z (a linear spring would otherwise show a loop of pi k A^2 sin(pi / n))
+    z = d[2][n // 4:, Z] + 0.5 * dt * d[2][n // 4:, VZ]
+    f = -d[2][n // 4:, FZ]                                  # the force that moves sphere 2
+    return abs(float(np.trapz(f, z))) / (c["mu"] * P * smax), 0.5 * (f.max() - f.min()) / (c["mu"] * P)
+
 # --------------------------------------------------------------------------------------
 class Checks:
     def __init__(self):

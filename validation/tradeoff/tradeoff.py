@@ -211,43 +211,18 @@ def scene_oblique(tag, TANG="mindlin_deresiewicz", TDAMP="on", **_):
 scene_oblique.single_particle = True
 
 
-def masing_loop(amp):
-    """Mindlin-Deresiewicz under Masing's rules, displacement-controlled cycle of amplitude
-    amp (in units of the full-slip displacement s_t,max, eq. 14) at constant normal load P:
-    energy dissipated per cycle / (mu P s_t,max) and force amplitude / (mu P). Virgin curve
-    F/(mu P) = 1 - (1 - s/s_max)^{3/2} (eq. 12), the branches twice its size."""
-    f = lambda d: 1.0 - (1.0 - np.minimum(d, 1.0)) ** 1.5      # noqa: E731
-    d = np.linspace(-amp, amp, 4001)
-    ta = float(f(amp))
-    upper, lower = ta - 2.0 * f((amp - d) / 2.0), -ta + 2.0 * f((d + amp) / 2.0)
-    return abs(float(np.trapz(upper - lower, d))), ta
-
-
 def scene_cycle(tag, TANG="mindlin_deresiewicz", TDAMP="on", **_):
-    """in/tangential_cycle.in: two Al alloy spheres (R = 10 mm) at a fixed overlap of 10 um, one
-    moved tangentially by A sin(2 pi t / 100 s), A = amp x s_t,max, for 1.25 cycles (e = 0.5, mu = 0.4).
-    Curves against amp: the energy dissipated in the last full cycle / (mu P s_t,max) and the
+    """validation/contact's tangential load cycle (in/tangential_cycle.in, analyse.tangential_cycle:
+    two spheres at a fixed overlap, one moved tangentially by A sin(2 pi t / T), A = amp x
+    s_t,max). Curves against amp: the energy dissipated per cycle / (mu P s_t,max) and the
     tangential force amplitude / (mu P); theory: Mindlin-Deresiewicz with Masing's rules."""
     run = contact_runner(tag)
-    R, DN, e, mu, per = 0.01, 1e-5, 0.5, 0.4, 100.0     # slow: the dashpot's share < 1e-3 of the loop
-    m = ca.MAT["al_alloy"]
-    P = 4.0 / 3.0 * ca.reduced_modulus(m, m) * math.sqrt(R / 2) * DN ** 1.5
-    smax = mu * DN / (2 * (1 - m["nu"]) / (2 - m["nu"]))            # eq. 14
-    n = 2000                                                          # steps per cycle
     M, T, X = {}, {}, {}
     for amp in CYCLE_AMPS:
-        var = dict(R=R, E=m["E"], nu=m["nu"], rho=m["rho"], e=e, mu=mu, DN=DN, A=amp * smax, PERIOD=per,
-                   dt=per / n, nsteps=n * 5 // 4, tangential=TANG, tangential_damping=TDAMP)
-        d = run.run(os.path.join(HERE, "in", "tangential_cycle"), "cycle_%g" % amp, CONTACT_CONFIG, var)
-        # the contact's tangential displacement is the sum of v dt over the steps, half a step
-        # ahead of z (a linear spring would otherwise show a loop of pi k A^2 sin(pi / n))
-        z = d[2][n // 4:, ca.Z] + 0.5 * var["dt"] * d[2][n // 4:, ca.VZ]
-        f = -d[2][n // 4:, ca.FZ]                              # the force that moves sphere 2
-        w, ta = masing_loop(amp)
-        for k, v, t in (("cycle_energy", abs(np.trapz(f, z)) / (mu * P * smax), w),
-                        ("cycle_force_amplitude", 0.5 * (f.max() - f.min()) / (mu * P), ta)):
+        got = ca.tangential_cycle(run, "cycle_%g" % amp, CONTACT_CONFIG, amp, tangential=TANG, tangential_damping=TDAMP)
+        for k, v, t in zip(("cycle_energy", "cycle_force_amplitude"), got, ca.masing_loop(amp)):
             X.setdefault(k, []).append(amp); M.setdefault(k, []).append(float(v)); T.setdefault(k, []).append(t)
-    return dict(metrics=M, theory=T, x=X, sim_time=1.25 * per * len(CYCLE_AMPS), particles=1)
+    return dict(metrics=M, theory=T, x=X, sim_time=1.25 * ca.CYCLE["PERIOD"] * len(CYCLE_AMPS), particles=1)
 
 
 scene_cycle.single_particle = True
