@@ -4,3 +4,5 @@ add_executable(idem-segment idem_segment.cpp)
 target_link_libraries(idem-segment PRIVATE idem_exchange)
 install(TARGETS idem-segment RUNTIME DESTINATION bin)
 install(PROGRAMS idem-run DESTINATION bin)
+# sourced by idem-run from its own folder
+install(FILES checkpoints.sh DESTINATION bin)

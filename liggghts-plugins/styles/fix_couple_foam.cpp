@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <unordered_map>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,6 +24,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
+#include "write_restart.h"
 
 using namespace LAMMPS_NS;
 namespace ex = idem::exchange;
@@ -31,6 +33,9 @@ namespace {
 
 constexpr const char* kStyle = "fix couple/foam";
 constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1)
+// first step, latest exchange, coupled, every, and the DEM clock (Update's atime, atimestep),
+// which LIGGGHTS 3.8's restart files do not keep
+constexpr int kGlobalRestartValues = 6;
 using idem::kPi;
 
 bool isKeyword(const char* word) {
@@ -130,6 +135,16 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     fail("'segment': " + problem + " for transport " + transport_->keyword() +
          " (idem-run passes the right one as ${segment})");
   if (atom->tag_enable == 0) fail("atoms need IDs (atom_modify id yes)");
+  try {
+    checkpoint_ = ex::checkpointPlanFromEnvironment();
+    resumeExchange_ = ex::resumeExchangeFromEnvironment();
+  } catch (const ex::ExchangeError& e) {
+    fail(e.what());
+  }
+  restart_global = 1;
+  restart_peratom = 1;
+  atom->add_callback(1);
+  nevery = 1;
 
   vector_flag = 1;
   size_vector = 3;
@@ -148,10 +163,13 @@ FixCoupleFoam::~FixCoupleFoam() {
     }
     channel_.reset();
   }
+  atom->delete_callback(id, 1);
   memory->destroy(perAtom_);
 }
 
-int FixCoupleFoam::setmask() { return FixConst::POST_FORCE; }
+int FixCoupleFoam::setmask() {
+  return FixConst::POST_FORCE | (checkpoint_.active() ? FixConst::END_OF_STEP : 0);
+}
 
 void FixCoupleFoam::init() {
   shapes_ = nullptr;
@@ -207,11 +225,17 @@ double processCpuSeconds() {
 }  // namespace
 
 void FixCoupleFoam::setup(int vflag) {
+  checkResume();
   if (lastExchange_ < 0) {
     firstStep_ = update->ntimestep;
   }
   waitSeconds_ = 0.0;
   cpuAtSetup_ = processCpuSeconds();
+  if (restored_) {
+    applyRestoredForces();  // the next step is the exchange the checkpoint was written before
+    restored_ = false;
+    return;
+  }
   post_force(vflag);
 }
 
@@ -409,3 +433,157 @@ double FixCoupleFoam::compute_vector(int n) {
 double FixCoupleFoam::memory_usage() {
   return static_cast<double>(nmax_) * kPerAtomColumns * sizeof(double);
 }
+
+// ---- checkpoints and restart files (docs/idem-run.md, "Checkpoints") --------------------------
+
+void FixCoupleFoam::end_of_step() {
+  if (!coupled_ || lastExchange_ < 0) return;
+  const bigint next = update->ntimestep + 1 - firstStep_;
+  if (next % every_ != 0) return;
+  const long k = static_cast<long>(next / every_);
+  if (checkpoint_.dueBefore(k)) writeCheckpoint(k);
+}
+
+// Checkpoint k: the DEM state after the step before exchange k, as a LIGGGHTS restart file
+// (with this fix's exchange sequence and the fluid force of that step), written like `restart`
+// output at the end of a step, then committed atomically by rank 0.
+void FixCoupleFoam::writeCheckpoint(long k) {
+  const std::string file = checkpoint_.partDir(k, ex::Side::Dem, true) + "/dem.restart";
+  if (comm->me == 0) {
+    try {
+      ex::beginCheckpointPart(checkpoint_, k, ex::Side::Dem);
+    } catch (const ex::ExchangeError& e) {
+      error->one(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
+    }
+  }
+  MPI_Barrier(world);
+  WriteRestart writer(lmp);
+  writer.write(const_cast<char*>(file.c_str()));
+  MPI_Barrier(world);
+  if (comm->me != 0) return;
+  char time[32], dt[32];
+  std::snprintf(time, sizeof time, "%.17g", update->get_cur_time() + update->dt);
+  std::snprintf(dt, sizeof dt, "%.17g", update->dt);
+  try {
+    ex::commitCheckpointPart(checkpoint_, k, ex::Side::Dem,
+                             {{"side", "dem"},
+                              {"exchange", std::to_string(k)},
+                              {"time", time},
+                              {"step", std::to_string(update->ntimestep)},
+                              {"every", std::to_string(every_)},
+                              {"timestep", dt},
+                              {"ranks", std::to_string(comm->nprocs)}});
+  } catch (const ex::ExchangeError& e) {
+    error->one(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
+  }
+  if (screen)
+    std::fprintf(screen, "%s: checkpoint %ld (coupling time %s s, DEM step " BIGINT_FORMAT
+                         ") in %s\n", kStyle, k, time, update->ntimestep,
+                 checkpoint_.partDir(k, ex::Side::Dem, false).c_str());
+}
+
+// A resumed run must have read the checkpoint's restart file, and stand just before its exchange.
+void FixCoupleFoam::checkResume() const {
+  if (resumeExchange_ < 0 || (lastExchange_ >= 0 && !restored_)) return;
+  if (!restored_)
+    error->all(FLERR,
+               "fix couple/foam: idem-run --resume, but this fix got no coupling state from a "
+               "restart file: the DEM input must read the checkpoint's restart file (read_restart "
+               "${restart} when ${resume} is 1) and define this fix with the same ID "
+               "(docs/idem-run.md)");
+  const bigint next = update->ntimestep + 1 - firstStep_;
+  if (next % every_ != 0 || next / every_ != resumeExchange_) {
+    const std::string msg = std::string(kStyle) + ": the restart file read stands before DEM step " +
+                            std::to_string(update->ntimestep + 1) + ", not before exchange " +
+                            std::to_string(resumeExchange_) + " of the checkpoint idem-run resumes";
+    error->all(FLERR, msg.c_str());
+  }
+}
+
+void FixCoupleFoam::applyRestoredForces() {
+  // every rank gets every restored atom (atoms may have moved rank since read_restart), once
+  const int mine = static_cast<int>(restoredTags_.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  const int total = offsets.back() + counts.back();
+  std::vector<int> tags(total);
+  MPI_Allgatherv(restoredTags_.data(), mine, MPI_INT, tags.data(), counts.data(), offsets.data(),
+                 MPI_INT, world);
+  for (int r = 0; r < comm->nprocs; ++r) {
+    counts[r] *= kPerAtomColumns;
+    offsets[r] *= kPerAtomColumns;
+  }
+  std::vector<double> columns(static_cast<size_t>(total) * kPerAtomColumns);
+  MPI_Allgatherv(restoredColumns_.data(), mine * kPerAtomColumns, MPI_DOUBLE, columns.data(),
+                 counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::unordered_map<int, int> row;
+  for (int n = 0; n < total; ++n) row[tags[n]] = n;
+  restoredTags_.clear();
+  restoredColumns_.clear();
+
+  applyForces();  // no channel yet: sizes the output array and zeroes it
+  double** f = atom->f;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const auto it = row.find(atom->tag[i]);
+    if (!(atom->mask[i] & groupbit) || it == row.end()) continue;
+    const double* c = &columns[static_cast<size_t>(it->second) * kPerAtomColumns];
+    std::copy_n(c, kPerAtomColumns, perAtom_[i]);
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] += c[k];
+      localForce_[k] += c[k];
+    }
+  }
+}
+
+void FixCoupleFoam::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  const double state[kGlobalRestartValues] = {
+      static_cast<double>(firstStep_), static_cast<double>(lastExchange_), coupled_ ? 1.0 : 0.0,
+      static_cast<double>(every_),     update->atime,  static_cast<double>(update->atimestep)};
+  const int size = sizeof state;
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(state, sizeof state, 1, fp);
+}
+
+// Taken only when idem-run resumes (IDEM_RESUME_EXCHANGE): a restart file read otherwise starts a
+// new exchange sequence at the next setup, as without checkpoints.
+void FixCoupleFoam::restart(char* buf) {
+  if (resumeExchange_ < 0) return;
+  double state[kGlobalRestartValues];
+  std::memcpy(state, buf, sizeof state);
+  if (static_cast<int>(state[3]) != every_) {
+    const std::string msg = std::string(kStyle) + ": 'every " + std::to_string(every_) +
+                            "' but the checkpoint was written with every " +
+                            std::to_string(static_cast<int>(state[3])) + "; resume with the same";
+    error->all(FLERR, msg.c_str());
+  }
+  firstStep_ = static_cast<bigint>(state[0]);
+  lastExchange_ = static_cast<bigint>(state[1]);
+  coupled_ = state[2] != 0.0;
+  // the DEM time continues as in the run that wrote the file (exchange stamps, thermo `time`)
+  update->atime = state[4];
+  update->atimestep = static_cast<bigint>(state[5]);
+  restored_ = true;
+}
+
+int FixCoupleFoam::pack_restart(int i, double* buf) {
+  buf[0] = kPerAtomColumns + 1;  // LAMMPS convention: the count, itself included
+  for (int k = 0; k < kPerAtomColumns; ++k) buf[k + 1] = i < nmax_ ? perAtom_[i][k] : 0.0;
+  return kPerAtomColumns + 1;
+}
+
+void FixCoupleFoam::unpack_restart(int nlocal, int nth) {
+  if (resumeExchange_ < 0) return;
+  const double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  if (static_cast<int>(extra[m]) != kPerAtomColumns + 1)
+    error->one(FLERR, "fix couple/foam: per-atom restart data of another layout");
+  restoredTags_.push_back(atom->tag[nlocal]);
+  restoredColumns_.insert(restoredColumns_.end(), extra + m + 1, extra + m + 1 + kPerAtomColumns);
+}
+
+int FixCoupleFoam::size_restart(int) { return kPerAtomColumns + 1; }
+
+int FixCoupleFoam::maxsize_restart() { return kPerAtomColumns + 1; }

@@ -7,8 +7,10 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fix.h"
+#include "idem/exchange/checkpoint.h"
 #include "idem/exchange/fields.h"
 
 namespace idem::exchange {
@@ -39,12 +41,24 @@ class FixCoupleFoam : public Fix {
   void setup(int) override;
   void post_run() override;
   void post_force(int) override;
+  void end_of_step() override;
   double compute_vector(int) override;
   double memory_usage() override;
+  // the coupling state a restart file (and so a checkpoint) carries: global, where the run
+  // stands in the exchange sequence; per atom, the fluid force columns of the step written
+  void write_restart(FILE*) override;
+  void restart(char*) override;
+  int pack_restart(int, double*) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
  private:
   void exchange();
   void applyForces();
+  void applyRestoredForces();
+  void checkResume() const;
+  void writeCheckpoint(long exchange);
   void writeShapes();
   [[noreturn]] void stop(const std::string& why);
 
@@ -74,6 +88,15 @@ class FixCoupleFoam : public Fix {
   // and the process CPU time at the run's setup (post_run reports both)
   double waitSeconds_ = 0.0;
   double cpuAtSetup_ = 0.0;
+
+  // checkpoints (docs/idem-run.md): the plan idem-run passes, the exchange a resume starts at
+  idem::exchange::CheckpointPlan checkpoint_;
+  long resumeExchange_ = -1;
+  // read from a restart file: the exchange sequence was restored, and the fluid force columns
+  // of the step written, by tag, applied again in the next setup (no exchange happens there)
+  bool restored_ = false;
+  std::vector<int> restoredTags_;
+  std::vector<double> restoredColumns_;
 };
 
 }  // namespace LAMMPS_NS

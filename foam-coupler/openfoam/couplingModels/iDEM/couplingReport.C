@@ -4,7 +4,30 @@
 
 #include "couplingReport.H"
 
+#include <fstream>
 #include <string>
+#include <vector>
+
+namespace
+{
+
+//- The rows of an earlier coupling.csv up to time tEnd (a run continued from tEnd, e.g.
+//  idem-run --resume, keeps the series before it and replaces what came after)
+std::vector<std::string> rowsUpTo(const Foam::fileName& file, const Foam::scalar tEnd)
+{
+    std::vector<std::string> rows;
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line))
+    {
+        if (std::stod(line.substr(0, line.find(','))) > tEnd) break;
+        rows.push_back(line);
+    }
+    return rows;
+}
+
+} // namespace
 
 
 Foam::idem::couplingReport::couplingReport(const dictionary& coeffs, const fvMesh& mesh)
@@ -19,11 +42,21 @@ Foam::idem::couplingReport::couplingReport(const dictionary& coeffs, const fvMes
     {
         const fileName dir = mesh.time().globalPath()/"postProcessing"/"iDEM";
         mkDir(dir);
+        const Time& runTime = mesh.time();
+        const scalar tStart = runTime.startTime().value();
+        const std::vector<std::string> earlier =
+            tStart > 0 && isFile(dir/"coupling.csv")
+          ? rowsUpTo(dir/"coupling.csv", tStart + 0.5*runTime.deltaTValue())
+          : std::vector<std::string>();
         log_.reset(new OFstream(dir/"coupling.csv"));
         log_()
             << "time,demStep,particles,outside,particleVolume,solidVolume,lostVolume,"
             << "minVoidfraction,dragX,dragY,dragZ,fluidSourceX,fluidSourceY,fluidSourceZ,"
             << "forceX,forceY,forceZ" << endl;
+        for (const std::string& row : earlier)
+        {
+            log_() << row.c_str() << nl;
+        }
         log_().precision(12);
     }
 }

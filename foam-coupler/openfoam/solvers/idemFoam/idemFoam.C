@@ -35,6 +35,10 @@ Description
 #include "pisoControl.H"
 #include "fvOptions.H"
 #include "couplingModel.H"
+#include "checkpointWriter.H"
+#include "IFstream.H"
+
+#include <cstdlib>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,15 +68,25 @@ int main(int argc, char *argv[])
         " equations (CFD-iDEM coupling), using the PISO algorithm."
     );
 
+    argList::addOption
+    (
+        "startTime",
+        "time",
+        "Start from this time directory instead of controlDict's startFrom/startTime"
+        " (idem-run --resume: the checkpoint's time)"
+    );
+
     #include "postProcess.H"
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
-    #include "createTime.H"
+    #include "createIdemTime.H"
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+
+    const idem::checkpointWriter checkpoint(mesh);
 
     turbulence->validate();
 
@@ -115,6 +129,7 @@ int main(int argc, char *argv[])
         // =====================================================================
 
         runTime.write();
+        checkpoint.write();
 
         runTime.printExecutionTime(Info);
     }

@@ -1,0 +1,155 @@
+#!/bin/bash
+# Coupled checkpoint/restart (docs/idem-run.md, "Checkpoints"). Independent expectation: the same
+# run without checkpoints and without interruption. Checks:
+#   A. settling sphere (1 DEM + 1 CFD rank, semi-implicit drag), checkpoints every 0.05 s: killed
+#      with SIGKILL (idem-run and both programs) after its checkpoint at 0.1 s, resumed; the
+#      resumed run starts at most one interval (+ one CFD step) before the time the killed run
+#      had reached, and its coupling time series (postProcessing/iDEM/coupling.csv: drag, fluid
+#      source, void fraction per CFD step) and DEM dump are identical, as text, to the
+#      uninterrupted run's: the restart files and the checkpoint's binary fields carry every bit,
+#      and the first DEM step after a resume applies the stored fluid force of the step written.
+#   B. incomplete checkpoints: the newest with its CFD part cut short (cfd.tmp/ only, a kill while
+#      writing), the next with a truncated DEM restart file; --resume names and skips both,
+#      resumes from the third, and again ends identical to the uninterrupted run.
+#   C. bad options stop with exit 2 and a message: --resume without checkpoints, with another
+#      case's checkpoints, with another CFD rank count; a fresh run over existing checkpoints;
+#      --checkpoint-every not a time; a DEM input that does not read the checkpoint.
+#   D. packed bed on 2 DEM + 2 CFD ranks, killed after its checkpoint at 0.05 s and resumed: the
+#      coupling time series identical to the uninterrupted 2 + 2 run.
+source "$(dirname "$0")/../coupled_lib/common.sh"
+set +e  # the checks count failures and go on
+fails=0
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fails=$((fails + 1)); }
+
+# kill_after CASE EXCHANGE LOG [idem-run options]: starts a checkpointed run, waits until
+# checkpoint EXCHANGE is complete, SIGKILLs idem-run and both programs' process groups, and
+# prints the CFD time the run had reached
+kill_after() {
+    local c="$1" k="$2" log="$3"; shift 3
+    local ck; ck="$(printf '%s/checkpoints/ckpt.%010d' "$c" "$k")"
+    bash "$IDEM_RUN" -q "$@" "$c" > "$log" 2>&1 & local run=$!
+    for _ in $(seq 600); do
+        [ -f "$ck/dem/MANIFEST" ] && [ -f "$ck/cfd/MANIFEST" ] && break
+        kill -0 "$run" 2>/dev/null || break
+        sleep 0.1
+    done
+    local pids; pids="$(sed -n 's/^\[idem-run\] DEM pid \([0-9]*\), CFD pid \([0-9]*\).*/\1 \2/p' "$log")"
+    local t; t="$(grep -a '^Time = ' "$c/cfd/log.idemFoam" | tail -n 1 | awk '{print $3}')"
+    kill -KILL "$run" 2>/dev/null
+    for p in $pids; do kill -KILL -- "-$p" 2>/dev/null; done
+    wait "$run" 2>/dev/null
+    sleep 0.5
+    echo "${t:-none}"
+}
+
+# same_series REF CASE WHAT: coupling.csv identical as text
+same_series() {
+    if cmp -s "$1/cfd/postProcessing/iDEM/coupling.csv" "$2/cfd/postProcessing/iDEM/coupling.csv"; then
+        ok "$3: coupling time series identical to the uninterrupted run ($(($(wc -l < "$1/cfd/postProcessing/iDEM/coupling.csv") - 1)) CFD steps)"
+    else
+        bad "$3: coupling time series differs from the uninterrupted run:"
+        diff "$1/cfd/postProcessing/iDEM/coupling.csv" "$2/cfd/postProcessing/iDEM/coupling.csv" | head -n 6
+    fi
+}
+
+# same_dump REF CASE WHAT: the resumed run's dump snapshots equal the reference's of the same steps
+same_dump() {
+    "$PY" - "$1/dem/settling.dump" "$2/dem/settling.dump" "$3" <<'PYEOF'
+import sys
+def snaps(path):
+    out, lines = {}, open(path).read().split("ITEM: TIMESTEP\n")[1:]
+    for s in lines: out[int(s.split("\n", 1)[0])] = s
+    return out
+ref, got = snaps(sys.argv[1]), snaps(sys.argv[2])
+same = [k for k in got if ref.get(k) == got[k]]
+if got and len(same) == len(got):
+    print("ok   %s: DEM dump identical at the %d snapshots the resumed run wrote (steps %d-%d)" % (sys.argv[3], len(got), min(got), max(got)))
+    sys.exit(0)
+print("FAIL %s: DEM dump differs at %d of %d snapshots" % (sys.argv[3], len(got) - len(same), len(got)))
+sys.exit(1)
+PYEOF
+    [ $? = 0 ] || fails=$((fails + 1))
+}
+
+expect_refusal() {  # expect_refusal WHAT PATTERN idem-run-args...
+    local what="$1" pattern="$2"; shift 2
+    local out rc
+    out="$(bash "$IDEM_RUN" -q "$@" 2>&1)"; rc=$?
+    if [ "$rc" = 2 ] && grep -q -- "$pattern" <<< "$out"; then ok "$what: exit 2, '$(grep -m1 -- "$pattern" <<< "$out" | sed 's/^idem-run: //')'"
+    else bad "$what: expected exit 2 with '$pattern', got exit $rc:"; tail -n 5 <<< "$out"; fi
+}
+
+T0=$(date +%s)
+ref="$(copy_case settling-sphere)"
+run_coupled "$ref"
+echo "uninterrupted settling sphere: $(( $(date +%s) - T0 )) s"
+
+# --- A. SIGKILL after checkpoint 100 (t = 0.1 s), resume --------------------------------------
+c="$SCRATCH/killed"; cp -r "$SRC/cases/settling-sphere" "$c"
+t_kill="$(kill_after "$c" 100 "$SCRATCH/killed.log" -c 0.05 --keep 3)"
+if ! bash "$IDEM_RUN" -q -c 0.05 --keep 3 --resume "$c" > "$SCRATCH/resumed.log" 2>&1; then
+    bad "A: the resumed run failed"; tail -n 20 "$SCRATCH/resumed.log"
+else
+    t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$SCRATCH/resumed.log")"
+    if awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.05 + 0.001 + 1e-9 && b <= a)}'; then
+        ok "A: killed at CFD time $t_kill s, resumed from $t_res s (lost $(awk -v a="$t_kill" -v b="$t_res" 'BEGIN {print a - b}') s <= one interval 0.05 s + one CFD step)"
+    else bad "A: killed at CFD time $t_kill s but resumed from '$t_res' s (interval 0.05 s)"; fi
+    same_series "$ref" "$c" "A"
+    same_dump "$ref" "$c" "A"
+fi
+echo "A took $(( $(date +%s) - T0 )) s so far"
+
+# --- B. incomplete checkpoints are skipped --------------------------------------------------
+ck=($(ls -d "$c"/checkpoints/ckpt.* | sort -r))
+if [ "${#ck[@]}" -ge 3 ]; then
+    mv "${ck[0]}/cfd" "${ck[0]}/cfd.tmp"; rm -f "${ck[0]}/cfd.tmp/MANIFEST"
+    truncate -s -100 "${ck[1]}/dem/dem.restart"
+    if bash "$IDEM_RUN" -q -c 0.05 --keep 3 --resume "$c" > "$SCRATCH/skipped.log" 2>&1; then
+        for n in 0 1; do
+            if grep -q "skipping checkpoint $(basename "${ck[$n]}"): incomplete" "$SCRATCH/skipped.log"; then
+                ok "B: $(grep "skipping checkpoint $(basename "${ck[$n]}")" "$SCRATCH/skipped.log" | sed 's/^\[idem-run\] //')"
+            else bad "B: $(basename "${ck[$n]}") was not reported as skipped"; fi
+        done
+        grep -q "resuming from $(basename "${ck[2]}")" "$SCRATCH/skipped.log" && ok "B: resumed from $(basename "${ck[2]}")" || bad "B: did not resume from $(basename "${ck[2]}")"
+        same_series "$ref" "$c" "B"
+    else bad "B: the run resumed past incomplete checkpoints failed"; tail -n 20 "$SCRATCH/skipped.log"; fi
+else bad "B: expected 3 checkpoints kept, found ${#ck[@]}"; fi
+
+# --- C. refusals ------------------------------------------------------------------------------
+other="$SCRATCH/other"; cp -r "$SRC/cases/settling-sphere" "$other"
+expect_refusal "C: --resume without checkpoints" "no checkpoint directory" --resume "$other"
+mkdir -p "$other/checkpoints"
+expect_refusal "C: --resume with an empty checkpoint directory" "no complete checkpoint" --resume "$other"
+cp -r "$c"/checkpoints/ckpt.* "$other/checkpoints/"
+expect_refusal "C: --resume with another case's checkpoints" "was written by the case" --resume "$other"
+expect_refusal "C: --resume with another CFD rank count" "resume with -m 1" -m 2 --resume "$c"
+expect_refusal "C: a fresh run over existing checkpoints" "holds checkpoints of an earlier run" -c 0.05 "$c"
+expect_refusal "C: --checkpoint-every not a time" "needs a positive time" -c 5x "$other"
+expect_refusal "C: --checkpoint-every below the CFD step" "shorter than the CFD time step" -c 0.0001 "$other"
+noresume="$SCRATCH/noresume"; cp -r "$c" "$noresume"
+sed 's/^if "${resume} == 1" then "read_restart ${restart}" else /if "1 == 1" then /' \
+    "$c/dem/in.liggghts" > "$noresume/dem/in.liggghts"  # the creation commands always
+sed -i "s|^case .*|case $noresume/cfd|" "$noresume"/checkpoints/ckpt.*/cfd/MANIFEST
+out="$(bash "$IDEM_RUN" -q --resume "$noresume" 2>&1)"; rc=$?
+if [ "$rc" != 0 ] && grep -q "got no coupling state from a restart file" <<< "$out$(cat "$noresume/dem/log.liggghts")"; then
+    ok "C: a DEM input that does not read the checkpoint: the run stops, 'fix couple/foam: ... got no coupling state from a restart file ...'"
+else bad "C: a DEM input that does not read the checkpoint: exit $rc"; tail -n 8 <<< "$out"; fi
+echo "A-C took $(( $(date +%s) - T0 )) s"
+
+# --- D. packed bed, 2 DEM + 2 CFD ranks -----------------------------------------------------
+T1=$(date +%s)
+pref="$SCRATCH/bed_ref"; cp -r "$SRC/cases/packed-bed" "$pref"
+run_coupled "$pref" -n 2 -m 2
+pc="$SCRATCH/bed"; cp -r "$SRC/cases/packed-bed" "$pc"
+t_kill="$(kill_after "$pc" 50 "$SCRATCH/bed_killed.log" -n 2 -m 2 -c 0.025)"
+if bash "$IDEM_RUN" -q -n 2 -m 2 -c 0.025 --resume "$pc" > "$SCRATCH/bed_resumed.log" 2>&1; then
+    t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$SCRATCH/bed_resumed.log")"
+    awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.025 + 0.001 + 1e-9 && b <= a)}' &&
+        ok "D: killed at CFD time $t_kill s, resumed from $t_res s" || bad "D: killed at $t_kill s, resumed from '$t_res' s"
+    same_series "$pref" "$pc" "D (2 DEM + 2 CFD ranks)"
+else bad "D: the resumed 2 + 2 run failed"; tail -n 20 "$SCRATCH/bed_resumed.log"; fi
+echo "D took $(( $(date +%s) - T1 )) s; all $(( $(date +%s) - T0 )) s"
+
+[ "$fails" = 0 ] || { echo "FAIL: $fails check(s) failed"; exit 1; }
+echo "PASS: coupled runs resumed from checkpoints end as the uninterrupted runs; incomplete checkpoints skipped; bad options refused"
