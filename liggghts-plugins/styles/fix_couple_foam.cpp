@@ -4,12 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <sys/resource.h>
@@ -232,6 +232,10 @@ void FixCoupleFoam::setup(int vflag) {
   waitSeconds_ = 0.0;
   cpuAtSetup_ = processCpuSeconds();
   if (restored_) {
+    // the DEM time continues as in the run that wrote the file, to the bit (exchange stamps,
+    // thermo `time`); set here, after `run` has re-based the clock
+    update->atime = restoredClock_[0];
+    update->atimestep = static_cast<bigint>(restoredClock_[1]);
     applyRestoredForces();  // the next step is the exchange the checkpoint was written before
     restored_ = false;
     return;
@@ -477,9 +481,9 @@ void FixCoupleFoam::writeCheckpoint(long k) {
     error->one(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
   }
   if (screen)
-    std::fprintf(screen, "%s: checkpoint %ld (coupling time %s s, DEM step " BIGINT_FORMAT
-                         ") in %s\n", kStyle, k, time, update->ntimestep,
-                 checkpoint_.partDir(k, ex::Side::Dem, false).c_str());
+    std::fprintf(
+        screen, "%s: checkpoint %ld (coupling time %s s, DEM step " BIGINT_FORMAT ") in %s\n",
+        kStyle, k, time, update->ntimestep, checkpoint_.partDir(k, ex::Side::Dem, false).c_str());
 }
 
 // A resumed run must have read the checkpoint's restart file, and stand just before its exchange.
@@ -493,7 +497,8 @@ void FixCoupleFoam::checkResume() const {
                "(docs/idem-run.md)");
   const bigint next = update->ntimestep + 1 - firstStep_;
   if (next % every_ != 0 || next / every_ != resumeExchange_) {
-    const std::string msg = std::string(kStyle) + ": the restart file read stands before DEM step " +
+    const std::string msg = std::string(kStyle) +
+                            ": the restart file read stands before DEM step " +
                             std::to_string(update->ntimestep + 1) + ", not before exchange " +
                             std::to_string(resumeExchange_) + " of the checkpoint idem-run resumes";
     error->all(FLERR, msg.c_str());
@@ -538,9 +543,12 @@ void FixCoupleFoam::applyRestoredForces() {
 
 void FixCoupleFoam::write_restart(FILE* fp) {
   if (comm->me != 0) return;
-  const double state[kGlobalRestartValues] = {
-      static_cast<double>(firstStep_), static_cast<double>(lastExchange_), coupled_ ? 1.0 : 0.0,
-      static_cast<double>(every_),     update->atime,  static_cast<double>(update->atimestep)};
+  const double state[kGlobalRestartValues] = {static_cast<double>(firstStep_),
+                                              static_cast<double>(lastExchange_),
+                                              coupled_ ? 1.0 : 0.0,
+                                              static_cast<double>(every_),
+                                              update->atime,
+                                              static_cast<double>(update->atimestep)};
   const int size = sizeof state;
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(state, sizeof state, 1, fp);
@@ -561,9 +569,8 @@ void FixCoupleFoam::restart(char* buf) {
   firstStep_ = static_cast<bigint>(state[0]);
   lastExchange_ = static_cast<bigint>(state[1]);
   coupled_ = state[2] != 0.0;
-  // the DEM time continues as in the run that wrote the file (exchange stamps, thermo `time`)
-  update->atime = state[4];
-  update->atimestep = static_cast<bigint>(state[5]);
+  restoredClock_[0] = state[4];
+  restoredClock_[1] = state[5];
   restored_ = true;
 }
 

@@ -95,6 +95,7 @@ class FixCoupleFoam : public Fix {
   // read from a restart file: the exchange sequence was restored, and the fluid force columns
   // of the step written, by tag, applied again in the next setup (no exchange happens there)
   bool restored_ = false;
+  double restoredClock_[2] = {0.0, 0.0};  // Update's atime and atimestep
   std::vector<int> restoredTags_;
   std::vector<double> restoredColumns_;
 };

@@ -14,45 +14,9 @@
 #   C. bad options stop with exit 2 and a message: --resume without checkpoints, with another
 #      case's checkpoints, with another CFD rank count; a fresh run over existing checkpoints;
 #      --checkpoint-every not a time; a DEM input that does not read the checkpoint.
-#   D. packed bed on 2 DEM + 2 CFD ranks, killed after its checkpoint at 0.05 s and resumed: the
-#      coupling time series identical to the uninterrupted 2 + 2 run.
+# The same on several MPI ranks: tests/integration/coupled_checkpoint_ranks.
 source "$(dirname "$0")/../coupled_lib/common.sh"
-set +e  # the checks count failures and go on
-fails=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL $*"; fails=$((fails + 1)); }
-
-# kill_after CASE EXCHANGE LOG [idem-run options]: starts a checkpointed run, waits until
-# checkpoint EXCHANGE is complete, SIGKILLs idem-run and both programs' process groups, and
-# prints the CFD time the run had reached
-kill_after() {
-    local c="$1" k="$2" log="$3"; shift 3
-    local ck; ck="$(printf '%s/checkpoints/ckpt.%010d' "$c" "$k")"
-    bash "$IDEM_RUN" -q "$@" "$c" > "$log" 2>&1 & local run=$!
-    for _ in $(seq 600); do
-        [ -f "$ck/dem/MANIFEST" ] && [ -f "$ck/cfd/MANIFEST" ] && break
-        kill -0 "$run" 2>/dev/null || break
-        sleep 0.1
-    done
-    local pids; pids="$(sed -n 's/^\[idem-run\] DEM pid \([0-9]*\), CFD pid \([0-9]*\).*/\1 \2/p' "$log")"
-    local t; t="$(grep -a '^Time = ' "$c/cfd/log.idemFoam" | tail -n 1 | awk '{print $3}')"
-    kill -KILL "$run" 2>/dev/null
-    for p in $pids; do kill -KILL -- "-$p" 2>/dev/null; done
-    wait "$run" 2>/dev/null
-    sleep 0.5
-    echo "${t:-none}"
-}
-
-# same_series REF CASE WHAT: coupling.csv identical as text
-same_series() {
-    if cmp -s "$1/cfd/postProcessing/iDEM/coupling.csv" "$2/cfd/postProcessing/iDEM/coupling.csv"; then
-        ok "$3: coupling time series identical to the uninterrupted run ($(($(wc -l < "$1/cfd/postProcessing/iDEM/coupling.csv") - 1)) CFD steps)"
-    else
-        bad "$3: coupling time series differs from the uninterrupted run:"
-        diff "$1/cfd/postProcessing/iDEM/coupling.csv" "$2/cfd/postProcessing/iDEM/coupling.csv" | head -n 6
-    fi
-}
-
+source "$(dirname "$0")/../coupled_lib/checkpoint.sh"
 # same_dump REF CASE WHAT: the resumed run's dump snapshots equal the reference's of the same steps
 same_dump() {
     "$PY" - "$1/dem/settling.dump" "$2/dem/settling.dump" "$3" <<'PYEOF'
@@ -136,20 +100,6 @@ if [ "$rc" != 0 ] && grep -q "got no coupling state from a restart file" <<< "$o
     ok "C: a DEM input that does not read the checkpoint: the run stops, 'fix couple/foam: ... got no coupling state from a restart file ...'"
 else bad "C: a DEM input that does not read the checkpoint: exit $rc"; tail -n 8 <<< "$out"; fi
 echo "A-C took $(( $(date +%s) - T0 )) s"
-
-# --- D. packed bed, 2 DEM + 2 CFD ranks -----------------------------------------------------
-T1=$(date +%s)
-pref="$SCRATCH/bed_ref"; cp -r "$SRC/cases/packed-bed" "$pref"
-run_coupled "$pref" -n 2 -m 2
-pc="$SCRATCH/bed"; cp -r "$SRC/cases/packed-bed" "$pc"
-t_kill="$(kill_after "$pc" 50 "$SCRATCH/bed_killed.log" -n 2 -m 2 -c 0.025)"
-if bash "$IDEM_RUN" -q -n 2 -m 2 -c 0.025 --resume "$pc" > "$SCRATCH/bed_resumed.log" 2>&1; then
-    t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$SCRATCH/bed_resumed.log")"
-    awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.025 + 0.001 + 1e-9 && b <= a)}' &&
-        ok "D: killed at CFD time $t_kill s, resumed from $t_res s" || bad "D: killed at $t_kill s, resumed from '$t_res' s"
-    same_series "$pref" "$pc" "D (2 DEM + 2 CFD ranks)"
-else bad "D: the resumed 2 + 2 run failed"; tail -n 20 "$SCRATCH/bed_resumed.log"; fi
-echo "D took $(( $(date +%s) - T1 )) s; all $(( $(date +%s) - T0 )) s"
 
 [ "$fails" = 0 ] || { echo "FAIL: $fails check(s) failed"; exit 1; }
 echo "PASS: coupled runs resumed from checkpoints end as the uninterrupted runs; incomplete checkpoints skipped; bad options refused"

@@ -30,9 +30,7 @@ struct CheckpointPlan {
 
   bool active() const { return every > 0; }
   /// Is checkpoint `exchange` due (written just before that exchange)?
-  bool dueBefore(long exchange) const {
-    return active() && exchange > 0 && exchange % every == 0;
-  }
+  bool dueBefore(long exchange) const { return active() && exchange > 0 && exchange % every == 0; }
   /// DIR/ckpt.<exchange>/dem or .../cfd, with ".tmp" while it is written.
   std::string partDir(long exchange, Side side, bool temporary) const;
 };
