@@ -14,7 +14,11 @@
 # cfd/system/decomposeParDict), LIGGGHTS_IDEM, IDEMFOAM,
 # IDEM_RUN (executables; default from PATH), SPLIT_POLY (1, the default: polyhedra run stages 1,
 # 2, 3 as three processes chained by restart files, like spheres; 0: all stages in the DEM
-# process of idem-run).
+# process of idem-run), CHECKPOINT (T: stage 3 writes a checkpoint of both sides every T
+# simulated seconds into SHAPE/checkpoints, idem-run --checkpoint-every), RESUME (1: resume the
+# stage 3 of every shape of an existing OUTDIR from its latest complete checkpoint, e.g. after a
+# batch limit or a kill; stages 1-2 and the set-up are not redone; give the same SHAPES, SCALE,
+# overrides and CHECKPOINT as the run that is resumed; README "Resuming stage 3").
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 out="${1:-$here/output}"; shift || true
@@ -88,8 +92,21 @@ done
 [[ ${#dirs[@]} -gt 0 ]] || { echo "suffusion: SHAPES is empty" >&2; exit 2; }
 [[ "$(printf '%s\n' "${dirs[@]}" | sort | uniq -d)" == "" ]] || { echo "suffusion: a shape appears twice in SHAPES ('$SHAPES')" >&2; exit 2; }
 
+RESUME="${RESUME:-0}"; ckpt=()
+[[ "$RESUME" == 0 || "$RESUME" == 1 ]] || { echo "suffusion: RESUME must be 0 or 1 (got '$RESUME')" >&2; exit 2; }
+[[ -z "${CHECKPOINT:-}" ]] || ckpt=(-c "$CHECKPOINT")
+if [[ "$RESUME" == 1 ]]; then
+  ckpt+=(--resume)
+  for n in "${dirs[@]}"; do
+    [[ -d "$out/$n/checkpoints" ]] || { echo "suffusion: RESUME=1 but $out/$n has no checkpoints (run stage 3 with CHECKPOINT=T)" >&2; exit 2; }
+  done
+  [[ "${SPLIT_POLY:-1}" == 1 ]] || { echo "suffusion: RESUME=1 needs SPLIT_POLY=1 (stage 3 in its own process)" >&2; exit 2; }
+fi
+
 # the run's stamp for the reports (analysis/shapes.md): when, what, where, with which programs
 t_run=$(date +%s)
+stamp_to="$out/run_info.txt"
+[[ "$RESUME" == 0 ]] || { stamp_to="$out/run_info.resumed.txt"; echo "resumed: see run_info.resumed.txt" >> "$out/run_info.txt"; }
 {
   echo "date (UTC): $(date -u '+%Y-%m-%d %H:%M:%S')"
   echo "command: SHAPES=\"$SHAPES\" SCALE=$SCALE AR=$AR NP=$NP NP_CFD=${NP_CFD:-1} bash cases/suffusion/run.sh $out $*"
@@ -99,7 +116,8 @@ t_run=$(date +%s)
   echo "idemFoam: ${IDEMFOAM:-$(command -v idemFoam || echo '?')}"
   echo "machine: $(uname -a); nproc $(nproc)"
   echo "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
-} > "$out/run_info.txt"
+  [[ "$RESUME" == 0 ]] || echo "RESUME=1 CHECKPOINT=${CHECKPOINT:-}: stage 3 resumed from its latest checkpoint"
+} > "$stamp_to"
 
 for tok in $SHAPES; do
   # shape: the DEM's SHAPE (sphere | polyhedron), ar: its aspect ratio, name: its folder
@@ -107,54 +125,58 @@ for tok in $SHAPES; do
     polyhedron:*) shape=polyhedron; ar="${tok#polyhedron:}"; name="poly_ar$ar" ;;
     *) shape="$tok"; ar="$AR"; name="$tok" ;;
   esac
-  d="$out/$name"; rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
-  cp -r "$here/cfd" "$d/cfd"
-  # fluid column and times of this scale
-  cat > "$d/cfd/system/meshDims" <<EOF
+  d="$out/$name"; split=0; [[ "$shape" == sphere || "${SPLIT_POLY:-1}" == 1 ]] && split=1
+  start=$(date +%s)
+  if [[ "$RESUME" == 0 ]]; then
+    rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
+    cp -r "$here/cfd" "$d/cfd"
+    # fluid column and times of this scale
+    cat > "$d/cfd/system/meshDims" <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; object meshDims; }
 zlo -0.024; zhi $zhi; nz $nz;
 EOF
-  (cd "$d/cfd" && foamDictionary -entry endTime -set "$TEND" system/controlDict > /dev/null &&
-     foamDictionary -entry deltaT -set "$cfddt" system/controlDict > /dev/null &&
-     foamDictionary -entry writeInterval -set "$(awk -v t="$TEND" 'BEGIN {print t / 4}')" system/controlDict > /dev/null &&
-     foamDictionary -entry iDEMCoeffs/voidFractionModel/dividedCoeffs/samples -set "$samples" constant/couplingProperties > /dev/null &&
-     foamDictionary -entry iDEMCoeffs/implicit -set "$IMPLICIT" constant/couplingProperties > /dev/null &&
-     foamDictionary -entry coeffs/n -set "(${NP_CFD:-1} 1 1)" system/decomposeParDict > /dev/null &&
-     sed -i "s/(0 0 -0.02)/(0 0 -$USEEP)/g" 0/U)
-  if [[ "$shape" == polyhedron ]]; then
-    (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
+    (cd "$d/cfd" && foamDictionary -entry endTime -set "$TEND" system/controlDict > /dev/null &&
+       foamDictionary -entry deltaT -set "$cfddt" system/controlDict > /dev/null &&
+       foamDictionary -entry writeInterval -set "$(awk -v t="$TEND" 'BEGIN {print t / 4}')" system/controlDict > /dev/null &&
+       foamDictionary -entry iDEMCoeffs/voidFractionModel/dividedCoeffs/samples -set "$samples" constant/couplingProperties > /dev/null &&
+       foamDictionary -entry iDEMCoeffs/implicit -set "$IMPLICIT" constant/couplingProperties > /dev/null &&
+       foamDictionary -entry coeffs/n -set "(${NP_CFD:-1} 1 1)" system/decomposeParDict > /dev/null &&
+       sed -i "s/(0 0 -0.02)/(0 0 -$USEEP)/g" 0/U)
+    if [[ "$shape" == polyhedron ]]; then
+      (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
+    fi
+    # the DEM input that idem-run starts: this run's variables, then the scene
+    {
+      echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$ar)"
+      echo "variable SHAPE index $shape"
+      echo "variable AR index $ar"
+      echo "variable CASE index $here/dem"
+      echo "variable OUT index $d/results"
+      # each variable once, its last value: LIGGGHTS keeps the first definition of an `index`
+      # variable, so a command-line override of a variable the scale sets (e.g. TEND with
+      # SCALE=medium) would otherwise reach only run.sh's own value() (the CFD endTime), not the DEM
+      for ((i = 0; i < ${#vars[@]}; i += 2)); do
+        for ((j = i + 2; j < ${#vars[@]}; j += 2)); do [[ "${vars[j]}" == "${vars[i]}" ]] && continue 2; done
+        echo "variable ${vars[i]} index ${vars[i+1]}"
+      done
+      # stage 3 restarts from stage 2's files (restart files carry the polyhedra's orientations
+      # and the contact histories); SPLIT_POLY=0 runs the polyhedra's stages in one process
+      if [[ "$split" == 1 ]]; then echo "variable FROM index 3"; else echo "variable FROM index 1"; fi
+      echo "variable TO index 3"
+      echo "include $here/dem/in.suffusion"
+    } > "$d/dem/in.liggghts"
+    if [[ "$split" == 1 ]]; then
+      for s in 1 2; do
+        (cd "$d/dem" && "${launch[@]}" "$exe" -in in.liggghts -var FROM $s -var TO $s \
+           -log "$d/dem/log.stage$s" > "$d/dem/screen.stage$s" 2>&1) \
+          || { tail -20 "$d/dem/screen.stage$s"; echo "suffusion: stage $s failed for $shape (log: $d/dem/screen.stage$s)" >&2; exit 1; }
+        grep "^STAGE$s" "$d/dem/screen.stage$s" | sed "s/^STAGE$s $shape:/STAGE$s $name:/"
+      done
+    fi
+  else
+    [[ -f "$d/idem-run.txt" ]] && mv "$d/idem-run.txt" "$d/idem-run.before-resume.txt"
   fi
-  split=0; [[ "$shape" == sphere || "${SPLIT_POLY:-1}" == 1 ]] && split=1
-  # the DEM input that idem-run starts: this run's variables, then the scene
-  {
-    echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$ar)"
-    echo "variable SHAPE index $shape"
-    echo "variable AR index $ar"
-    echo "variable CASE index $here/dem"
-    echo "variable OUT index $d/results"
-    # each variable once, its last value: LIGGGHTS keeps the first definition of an `index`
-    # variable, so a command-line override of a variable the scale sets (e.g. TEND with
-    # SCALE=medium) would otherwise reach only run.sh's own value() (the CFD endTime), not the DEM
-    for ((i = 0; i < ${#vars[@]}; i += 2)); do
-      for ((j = i + 2; j < ${#vars[@]}; j += 2)); do [[ "${vars[j]}" == "${vars[i]}" ]] && continue 2; done
-      echo "variable ${vars[i]} index ${vars[i+1]}"
-    done
-    # stage 3 restarts from stage 2's files (restart files carry the polyhedra's orientations
-    # and the contact histories); SPLIT_POLY=0 runs the polyhedra's stages in one process
-    if [[ "$split" == 1 ]]; then echo "variable FROM index 3"; else echo "variable FROM index 1"; fi
-    echo "variable TO index 3"
-    echo "include $here/dem/in.suffusion"
-  } > "$d/dem/in.liggghts"
-  start=$(date +%s)
-  if [[ "$split" == 1 ]]; then
-    for s in 1 2; do
-      (cd "$d/dem" && "${launch[@]}" "$exe" -in in.liggghts -var FROM $s -var TO $s \
-         -log "$d/dem/log.stage$s" > "$d/dem/screen.stage$s" 2>&1) \
-        || { tail -20 "$d/dem/screen.stage$s"; echo "suffusion: stage $s failed for $shape (log: $d/dem/screen.stage$s)" >&2; exit 1; }
-      grep "^STAGE$s" "$d/dem/screen.stage$s" | sed "s/^STAGE$s $shape:/STAGE$s $name:/"
-    done
-  fi
-  bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "$d" > "$d/idem-run.txt" 2>&1 \
+  bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "${ckpt[@]}" "$d" > "$d/idem-run.txt" 2>&1 \
     || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
   [[ "$split" == 1 ]] || grep -a "^STAGE[12]" "$d/dem/log.liggghts"
   # cell centres and volumes for the analysis of the fluid solution (Figs. 21-23)

@@ -94,15 +94,28 @@ choose_checkpoint() {
     say "resuming from $(basename "$chosen"): coupling time $(mf "$cfd" time) s, exchange $RESUME_EXCHANGE, DEM step $(( $(mf "$dem" step) + 1 )) next"
 }
 
-restore_cfd_part() {  # the checkpoint's time directory into the case (each processor's)
+# The checkpoint's time directory into the case (each processor's), in binary: what the resumed
+# idemFoam reads at its start. An output directory of that time that the interrupted run wrote is
+# kept aside and put back by unrestore_cfd_part at the end, which also removes the binary copy
+# (the case then holds only what its own writes gave: ascii readers keep working).
+RESTORED=()
+restore_cfd_part() {
     local src="$RESUME_CKPT/cfd" d
     if [ "$NP_CFD" -gt 1 ]; then
-        for d in "$src"/processor*; do
-            rm -rf "$CFD/$(basename "$d")/$RESUME_TIME_NAME"
-            cp -r "$d/$RESUME_TIME_NAME" "$CFD/$(basename "$d")/" || ckpt_fail "cannot copy $d/$RESUME_TIME_NAME into $CFD"
-        done
+        for d in "$src"/processor*; do restore_time_dir "$d/$RESUME_TIME_NAME" "$CFD/$(basename "$d")/$RESUME_TIME_NAME"; done
     else
-        rm -rf "$CFD/$RESUME_TIME_NAME"
-        cp -r "$src/$RESUME_TIME_NAME" "$CFD/" || ckpt_fail "cannot copy $src/$RESUME_TIME_NAME into $CFD"
+        restore_time_dir "$src/$RESUME_TIME_NAME" "$CFD/$RESUME_TIME_NAME"
     fi
+}
+restore_time_dir() {  # SRC DST
+    if [ -e "$2" ]; then rm -rf "$2.before-resume"; mv "$2" "$2.before-resume"; fi
+    cp -r "$1" "$2" || ckpt_fail "cannot copy $1 to $2"
+    RESTORED+=("$2")
+}
+unrestore_cfd_part() {
+    local d
+    for d in "${RESTORED[@]}"; do
+        rm -rf "$d"; [ ! -e "$d.before-resume" ] || mv "$d.before-resume" "$d"
+    done
+    RESTORED=()
 }

@@ -33,6 +33,9 @@ namespace {
 
 constexpr const char* kStyle = "fix couple/foam";
 constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1)
+// per atom in restart files: the output columns and the atom's total force (3) and torque (3)
+// of the step written (what the integrator's first half step after a resume uses)
+constexpr int kRestartColumns = kPerAtomColumns + 6;
 // first step, latest exchange, coupled, every, and the DEM clock (Update's atime, atimestep),
 // which LIGGGHTS 3.8's restart files do not keep
 constexpr int kGlobalRestartValues = 6;
@@ -516,29 +519,54 @@ void FixCoupleFoam::applyRestoredForces() {
   MPI_Allgatherv(restoredTags_.data(), mine, MPI_INT, tags.data(), counts.data(), offsets.data(),
                  MPI_INT, world);
   for (int r = 0; r < comm->nprocs; ++r) {
-    counts[r] *= kPerAtomColumns;
-    offsets[r] *= kPerAtomColumns;
+    counts[r] *= kRestartColumns;
+    offsets[r] *= kRestartColumns;
   }
-  std::vector<double> columns(static_cast<size_t>(total) * kPerAtomColumns);
-  MPI_Allgatherv(restoredColumns_.data(), mine * kPerAtomColumns, MPI_DOUBLE, columns.data(),
+  std::vector<double> columns(static_cast<size_t>(total) * kRestartColumns);
+  MPI_Allgatherv(restoredColumns_.data(), mine * kRestartColumns, MPI_DOUBLE, columns.data(),
                  counts.data(), offsets.data(), MPI_DOUBLE, world);
   std::unordered_map<int, int> row;
   for (int n = 0; n < total; ++n) row[tags[n]] = n;
   restoredTags_.clear();
   restoredColumns_.clear();
 
+  // The step written had computed its forces with the half-step velocity; this setup computed
+  // them with the full-step one (damping, tangential and implicit-drag forces differ): the
+  // stored totals replace them, unless a fix after this one still adds forces in its setup.
+  const bool totals = !forceFixAfterThis();
   applyForces();  // no channel yet: sizes the output array and zeroes it
   double** f = atom->f;
+  double** torque = atom->torque;
   for (int i = 0; i < atom->nlocal; ++i) {
     const auto it = row.find(atom->tag[i]);
     if (!(atom->mask[i] & groupbit) || it == row.end()) continue;
-    const double* c = &columns[static_cast<size_t>(it->second) * kPerAtomColumns];
+    const double* c = &columns[static_cast<size_t>(it->second) * kRestartColumns];
     std::copy_n(c, kPerAtomColumns, perAtom_[i]);
     for (int k = 0; k < 3; ++k) {
-      f[i][k] += c[k];
+      f[i][k] = totals ? c[kPerAtomColumns + k] : f[i][k] + c[k];
+      if (totals && torque) torque[i][k] = c[kPerAtomColumns + 3 + k];
       localForce_[k] += c[k];
     }
   }
+}
+
+bool FixCoupleFoam::forceFixAfterThis() const {
+  bool after = false;
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (modify->fix[i] == this) {
+      after = true;
+    } else if (after && (modify->fix[i]->setmask() & FixConst::POST_FORCE)) {
+      if (comm->me == 0)
+        error->warning(FLERR, (std::string(kStyle) + ": fix " + modify->fix[i]->id +
+                               " after this fix adds forces: the resumed run applies the fluid "
+                               "force of the step written, but not its other forces as they were "
+                               "(round-off and velocity-dependent differences; define fix " +
+                               modify->fix[i]->id + " before fix " + id + ")")
+                                  .c_str());
+      return true;
+    }
+  }
+  return false;
 }
 
 void FixCoupleFoam::write_restart(FILE* fp) {
@@ -575,9 +603,13 @@ void FixCoupleFoam::restart(char* buf) {
 }
 
 int FixCoupleFoam::pack_restart(int i, double* buf) {
-  buf[0] = kPerAtomColumns + 1;  // LAMMPS convention: the count, itself included
+  buf[0] = kRestartColumns + 1;  // LAMMPS convention: the count, itself included
   for (int k = 0; k < kPerAtomColumns; ++k) buf[k + 1] = i < nmax_ ? perAtom_[i][k] : 0.0;
-  return kPerAtomColumns + 1;
+  for (int k = 0; k < 3; ++k) {
+    buf[kPerAtomColumns + 1 + k] = atom->f[i][k];
+    buf[kPerAtomColumns + 4 + k] = atom->torque ? atom->torque[i][k] : 0.0;
+  }
+  return kRestartColumns + 1;
 }
 
 void FixCoupleFoam::unpack_restart(int nlocal, int nth) {
@@ -585,12 +617,12 @@ void FixCoupleFoam::unpack_restart(int nlocal, int nth) {
   const double* extra = atom->extra[nlocal];
   int m = 0;
   for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
-  if (static_cast<int>(extra[m]) != kPerAtomColumns + 1)
+  if (static_cast<int>(extra[m]) != kRestartColumns + 1)
     error->one(FLERR, "fix couple/foam: per-atom restart data of another layout");
   restoredTags_.push_back(atom->tag[nlocal]);
-  restoredColumns_.insert(restoredColumns_.end(), extra + m + 1, extra + m + 1 + kPerAtomColumns);
+  restoredColumns_.insert(restoredColumns_.end(), extra + m + 1, extra + m + 1 + kRestartColumns);
 }
 
-int FixCoupleFoam::size_restart(int) { return kPerAtomColumns + 1; }
+int FixCoupleFoam::size_restart(int) { return kRestartColumns + 1; }
 
-int FixCoupleFoam::maxsize_restart() { return kPerAtomColumns + 1; }
+int FixCoupleFoam::maxsize_restart() { return kRestartColumns + 1; }

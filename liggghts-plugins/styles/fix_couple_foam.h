@@ -57,6 +57,7 @@ class FixCoupleFoam : public Fix {
   void exchange();
   void applyForces();
   void applyRestoredForces();
+  bool forceFixAfterThis() const;
   void checkResume() const;
   void writeCheckpoint(long exchange);
   void writeShapes();

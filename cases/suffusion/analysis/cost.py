@@ -86,6 +86,8 @@ def shape_cost(d):
         sys.exit("cost.py: %s has no dem/log.stage1: with SPLIT_POLY=0 the stages share one log and "
                  "cannot be costed apart (run with SPLIT_POLY=1, the default)" % d)
     ts = [r for r in csv.DictReader(open(os.path.join(res, "fines_timeseries.csv"))) if None not in r.values()]
+    # a resumed stage 3 repeats the rows after its checkpoint: the later row of a time wins
+    ts = sorted({float(r["t"]): r for r in ts}.values(), key=lambda r: float(r["t"]))
     # particle-steps of stage 3: present grains integrated over the series
     dt3 = None
     for l in open(os.path.join(res, "stage3.vars")):

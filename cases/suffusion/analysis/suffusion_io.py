@@ -36,8 +36,14 @@ def skeleton_summary(results):
 
 
 def read_timeseries(path):
+    """A resumed stage 3 (idem-run --resume) appends to the series from its checkpoint on: the
+    rows the interrupted run had written after it come twice; the later row of a time wins."""
     rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
-    head, data = rows[0], np.array([[float(x) for x in r] for r in rows[1:] if r], dtype=float)
+    head, byTime = rows[0], {}
+    for r in rows[1:]:
+        if r:
+            byTime[float(r[0])] = [float(x) for x in r]
+    data = np.array([byTime[t] for t in sorted(byTime)], dtype=float).reshape(-1, len(head))
     return {k: data[:, i] for i, k in enumerate(head)}
 
 

@@ -50,8 +50,14 @@ run_coupled "$ref"
 echo "uninterrupted settling sphere: $(( $(date +%s) - T0 )) s"
 
 # --- A. SIGKILL after checkpoint 100 (t = 0.1 s), resume --------------------------------------
-c="$SCRATCH/killed"; cp -r "$SRC/cases/settling-sphere" "$c"
-t_kill="$(kill_after "$c" 100 "$SCRATCH/killed.log" -c 0.05 --keep 3)"
+# (once more if the kill came only after the end: seen once on the loaded machine)
+c="$SCRATCH/killed"
+for attempt in 1 2; do
+    rm -rf "$c"; cp -r "$SRC/cases/settling-sphere" "$c"
+    t_kill="$(kill_after "$c" 100 "$SCRATCH/killed.log" -c 0.05 --keep 3)"
+    awk -v t="$t_kill" 'BEGIN {exit !(t != "none" && t < 0.3)}' && break
+    echo "attempt $attempt: the run had ended (t = $t_kill s) when it was killed"
+done
 if ! bash "$IDEM_RUN" -q -c 0.05 --keep 3 --resume "$c" > "$SCRATCH/resumed.log" 2>&1; then
     bad "A: the resumed run failed"; tail -n 20 "$SCRATCH/resumed.log"
 else
@@ -92,8 +98,8 @@ expect_refusal "C: a fresh run over existing checkpoints" "holds checkpoints of 
 expect_refusal "C: --checkpoint-every not a time" "needs a positive time" -c 5x "$other"
 expect_refusal "C: --checkpoint-every below the CFD step" "shorter than the CFD time step" -c 0.0001 "$other"
 noresume="$SCRATCH/noresume"; cp -r "$c" "$noresume"
-sed 's/^if "${resume} == 1" then "read_restart ${restart}" else /if "1 == 1" then /' \
-    "$c/dem/in.liggghts" > "$noresume/dem/in.liggghts"  # the creation commands always
+sed -e '/jump SELF created/d' -e '/read_restart/d' \
+    "$c/dem/in.liggghts" > "$noresume/dem/in.liggghts"  # creates the sphere, also on a resume
 sed -i "s|^case .*|case $noresume/cfd|" "$noresume"/checkpoints/ckpt.*/cfd/MANIFEST
 out="$(bash "$IDEM_RUN" -q --resume "$noresume" 2>&1)"; rc=$?
 if [ "$rc" != 0 ] && grep -q "got no coupling state from a restart file" <<< "$out$(cat "$noresume/dem/log.liggghts")"; then

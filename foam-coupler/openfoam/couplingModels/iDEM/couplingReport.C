@@ -43,7 +43,7 @@ Foam::idem::couplingReport::couplingReport(const dictionary& coeffs, const fvMes
         const fileName dir = mesh.time().globalPath()/"postProcessing"/"iDEM";
         mkDir(dir);
         const Time& runTime = mesh.time();
-        const scalar tStart = runTime.startTime().value();
+        const scalar tStart = runTime.value();  // the start time (-startTime: the resumed one)
         const std::vector<std::string> earlier =
             tStart > 0 && isFile(dir/"coupling.csv")
           ? rowsUpTo(dir/"coupling.csv", tStart + 0.5*runTime.deltaTValue())

@@ -1,6 +1,7 @@
 // createIdemTime.H - OpenFOAM's createTime.H, or with -startTime T the same controlDict with
 // startFrom startTime and startTime T (OpenFOAM's own restart from time T: fields and
-// uniform/time read from there; docs/idemFoam.md)
+// uniform/time read from there), its write times those of the run from its first start
+// (resumedTime.H; docs/idemFoam.md)
 
 Foam::Info<< "Create time\n" << Foam::endl;
 
@@ -24,7 +25,7 @@ if (args.found("startTime"))
     const unsigned oldDefault = Foam::IOstream::defaultPrecision(17);
     controlDict.set("startTime", std::strtod(args["startTime"].c_str(), nullptr));
     Foam::IOstream::defaultPrecision(oldDefault);
-    runTimePtr.reset(new Foam::Time(controlDict, args.rootPath(), args.caseName()));
+    runTimePtr.reset(new Foam::idem::resumedTime(controlDict, args.rootPath(), args.caseName()));
     const int oldPrecision = Foam::Info().precision(17);
     Foam::Info<< "Starting at time " << runTimePtr().timeName() << " (-startTime "
         << runTimePtr().value() << ")" << Foam::nl << Foam::endl;

@@ -36,6 +36,7 @@ Description
 #include "fvOptions.H"
 #include "couplingModel.H"
 #include "checkpointWriter.H"
+#include "resumedTime.H"
 #include "IFstream.H"
 
 #include <cstdlib>
