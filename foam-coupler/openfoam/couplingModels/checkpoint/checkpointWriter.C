@@ -101,7 +101,7 @@ void Foam::idem::checkpointWriter::writeFields(const fileName& timeDir) const
 }
 
 
-void Foam::idem::checkpointWriter::write() const
+void Foam::idem::checkpointWriter::write(const couplingModel& coupling) const
 {
     const Time& runTime = mesh_.time();
     const label k = runTime.timeIndex();
@@ -119,12 +119,14 @@ void Foam::idem::checkpointWriter::write() const
     agree(problem.empty(), problem + " (see the master's log)");
 
     const fileName part(plan.partDir(k, ex::Side::Cfd, true));
-    writeFields
+    const fileName timeDir
     (
         Pstream::parRun()
       ? part/("processor" + Foam::name(Pstream::myProcNo()))/runTime.timeName()
       : part/runTime.timeName()
     );
+    writeFields(timeDir);
+    coupling.writeState(timeDir);
     agree(true, "");
 
     if (Pstream::master())

@@ -25,6 +25,7 @@ SourceFiles
 #define idem_checkpointWriter_H
 
 #include "fvMesh.H"
+#include "couplingModel.H"
 
 namespace Foam
 {
@@ -45,8 +46,9 @@ public:
 
     explicit checkpointWriter(const fvMesh& mesh);
 
-    //- At the end of a time step: the checkpoint if one is due
-    void write() const;
+    //- At the end of a time step: the checkpoint if one is due (the fields, and what the
+    //  coupling model adds: couplingModel::writeState)
+    void write(const couplingModel& coupling) const;
 };
 
 } // End namespace idem

@@ -165,6 +165,10 @@ public:
 
         //- Hook 2: fluid-to-particle forces from the new U, p, voidfraction
         virtual void afterFluidStep() = 0;
+
+        //- State beyond the fields that the next step needs, into the time directory of a
+        //  checkpoint (checkpointWriter; read back by the model from its start time)
+        virtual void writeState(const fileName& timeDir) const {}
 };
 
 

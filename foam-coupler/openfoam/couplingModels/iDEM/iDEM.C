@@ -8,6 +8,8 @@
 
 #include "fvc.H"
 #include "addToRunTimeSelectionTable.H"
+#include "IFstream.H"
+#include "OFstream.H"
 
 namespace Foam
 {
@@ -118,6 +120,7 @@ Foam::idem::couplingModels::iDEM::iDEM
     cells_(fields.mesh),
     report_(coeffs_, fields.mesh)
 {
+    readState();
     Info<< "iDEM coupling: transport " << link_.transportKeyword()
         << ", segment " << link_.address().c_str()
         << ", " << (terms_.implicit ? "semi-implicit" : "explicit") << " drag on the "
@@ -602,4 +605,23 @@ void Foam::idem::couplingModels::iDEM::report
         runTime.timeName()
     );
     report_.record(b);
+}
+
+
+// A checkpoint's cell hints (writeState): labels, exact in ascii
+void Foam::idem::couplingModels::iDEM::writeState(const fileName& timeDir) const
+{
+    OFstream os(timeDir/"uniform"/"iDEMcellHints");
+    os  << labelList(placement_.cellHints().begin(), placement_.cellHints().end()) << nl;
+}
+
+
+void Foam::idem::couplingModels::iDEM::readState()
+{
+    const fileName file(fields_.mesh.time().timePath()/"uniform"/"iDEMcellHints");
+    if (!isFile(file)) return;
+    IFstream is(file);
+    const labelList hints(is);
+    placement_.setCellHints(std::vector<label>(hints.begin(), hints.end()));
+    Info<< "iDEM: cell hints of " << hints.size() << " tags from " << file << nl << endl;
 }

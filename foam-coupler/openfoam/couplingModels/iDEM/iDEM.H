@@ -193,6 +193,9 @@ private:
         //- The DEM side finished: the fluid run ends
         void endRun();
 
+        //- The cell hints of a checkpoint, if the start time has them (writeState)
+        void readState();
+
         // The steps of beforeFluidStep, in order
 
             //- Cells and shares of this processor's particles, the void fraction
@@ -264,6 +267,9 @@ public:
     virtual void beforeFluidStep();
 
     virtual void afterFluidStep() {}
+
+    //- The placement's cell hints (uniform/iDEMcellHints), read back at the start time
+    virtual void writeState(const fileName& timeDir) const;
 };
 
 } // End namespace couplingModels

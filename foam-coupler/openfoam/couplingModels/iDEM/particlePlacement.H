@@ -92,6 +92,12 @@ public:
 
     //- The cell found for tag at this exchange (-1: outside this processor)
     label cellOf(const label tag) const { return cellHint_[tag - 1]; }
+
+    //- The cells of the latest exchange by tag, the start of the next search: a centre on a
+    //  face (within the locator's tolerance) lies in both cells and the search answers the
+    //  hint, so a resumed run needs them to place as the uninterrupted one (checkpoints)
+    const std::vector<label>& cellHints() const { return cellHint_; }
+    void setCellHints(std::vector<label> hints) { cellHint_ = std::move(hints); }
 };
 
 } // End namespace idem

@@ -130,7 +130,7 @@ int main(int argc, char *argv[])
         // =====================================================================
 
         runTime.write();
-        checkpoint.write();
+        checkpoint.write(coupling());
 
         runTime.printExecutionTime(Info);
     }
