@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <sys/resource.h>
@@ -23,6 +24,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
+#include "write_restart.h"
 
 using namespace LAMMPS_NS;
 namespace ex = idem::exchange;
@@ -31,6 +33,12 @@ namespace {
 
 constexpr const char* kStyle = "fix couple/foam";
 constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1)
+// per atom in restart files: the output columns and the atom's total force (3) and torque (3)
+// of the step written (what the integrator's first half step after a resume uses)
+constexpr int kRestartColumns = kPerAtomColumns + 6;
+// first step, latest exchange, coupled, every, and the DEM clock (Update's atime, atimestep),
+// which LIGGGHTS 3.8's restart files do not keep
+constexpr int kGlobalRestartValues = 6;
 using idem::kPi;
 
 bool isKeyword(const char* word) {
@@ -130,6 +138,16 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     fail("'segment': " + problem + " for transport " + transport_->keyword() +
          " (idem-run passes the right one as ${segment})");
   if (atom->tag_enable == 0) fail("atoms need IDs (atom_modify id yes)");
+  try {
+    checkpoint_ = ex::checkpointPlanFromEnvironment();
+    resumeExchange_ = ex::resumeExchangeFromEnvironment();
+  } catch (const ex::ExchangeError& e) {
+    fail(e.what());
+  }
+  restart_global = 1;
+  restart_peratom = 1;
+  atom->add_callback(1);
+  nevery = 1;
 
   vector_flag = 1;
   size_vector = 3;
@@ -148,10 +166,13 @@ FixCoupleFoam::~FixCoupleFoam() {
     }
     channel_.reset();
   }
+  atom->delete_callback(id, 1);
   memory->destroy(perAtom_);
 }
 
-int FixCoupleFoam::setmask() { return FixConst::POST_FORCE; }
+int FixCoupleFoam::setmask() {
+  return FixConst::POST_FORCE | (checkpoint_.active() ? FixConst::END_OF_STEP : 0);
+}
 
 void FixCoupleFoam::init() {
   shapes_ = nullptr;
@@ -207,11 +228,21 @@ double processCpuSeconds() {
 }  // namespace
 
 void FixCoupleFoam::setup(int vflag) {
+  checkResume();
   if (lastExchange_ < 0) {
     firstStep_ = update->ntimestep;
   }
   waitSeconds_ = 0.0;
   cpuAtSetup_ = processCpuSeconds();
+  if (restored_) {
+    // the DEM time continues as in the run that wrote the file, to the bit (exchange stamps,
+    // thermo `time`); set here, after `run` has re-based the clock
+    update->atime = restoredClock_[0];
+    update->atimestep = static_cast<bigint>(restoredClock_[1]);
+    applyRestoredForces();  // the next step is the exchange the checkpoint was written before
+    restored_ = false;
+    return;
+  }
   post_force(vflag);
 }
 
@@ -409,3 +440,189 @@ double FixCoupleFoam::compute_vector(int n) {
 double FixCoupleFoam::memory_usage() {
   return static_cast<double>(nmax_) * kPerAtomColumns * sizeof(double);
 }
+
+// ---- checkpoints and restart files (docs/idem-run.md, "Checkpoints") --------------------------
+
+void FixCoupleFoam::end_of_step() {
+  if (!coupled_ || lastExchange_ < 0) return;
+  const bigint next = update->ntimestep + 1 - firstStep_;
+  if (next % every_ != 0) return;
+  const long k = static_cast<long>(next / every_);
+  if (checkpoint_.dueBefore(k)) writeCheckpoint(k);
+}
+
+// Checkpoint k: the DEM state after the step before exchange k, as a LIGGGHTS restart file
+// (with this fix's exchange sequence and the fluid force of that step), written like `restart`
+// output at the end of a step, then committed atomically by rank 0.
+void FixCoupleFoam::writeCheckpoint(long k) {
+  const std::string file = checkpoint_.partDir(k, ex::Side::Dem, true) + "/dem.restart";
+  if (comm->me == 0) {
+    try {
+      ex::beginCheckpointPart(checkpoint_, k, ex::Side::Dem);
+    } catch (const ex::ExchangeError& e) {
+      error->one(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
+    }
+  }
+  MPI_Barrier(world);
+  WriteRestart writer(lmp);
+  writer.write(const_cast<char*>(file.c_str()));
+  MPI_Barrier(world);
+  if (comm->me != 0) return;
+  char time[32], dt[32];
+  std::snprintf(time, sizeof time, "%.17g", update->get_cur_time() + update->dt);
+  std::snprintf(dt, sizeof dt, "%.17g", update->dt);
+  try {
+    ex::commitCheckpointPart(checkpoint_, k, ex::Side::Dem,
+                             {{"side", "dem"},
+                              {"exchange", std::to_string(k)},
+                              {"time", time},
+                              {"step", std::to_string(update->ntimestep)},
+                              {"every", std::to_string(every_)},
+                              {"timestep", dt},
+                              {"ranks", std::to_string(comm->nprocs)}});
+  } catch (const ex::ExchangeError& e) {
+    error->one(FLERR, (std::string(kStyle) + ": " + e.what()).c_str());
+  }
+  if (screen)
+    std::fprintf(
+        screen, "%s: checkpoint %ld (coupling time %s s, DEM step " BIGINT_FORMAT ") in %s\n",
+        kStyle, k, time, update->ntimestep, checkpoint_.partDir(k, ex::Side::Dem, false).c_str());
+}
+
+// A resumed run must have read the checkpoint's restart file, and stand just before its exchange.
+void FixCoupleFoam::checkResume() const {
+  if (resumeExchange_ < 0 || (lastExchange_ >= 0 && !restored_)) return;
+  if (!restored_)
+    error->all(FLERR,
+               "fix couple/foam: idem-run --resume, but this fix got no coupling state from a "
+               "restart file: the DEM input must read the checkpoint's restart file (read_restart "
+               "${restart} when ${resume} is 1) and define this fix with the same ID "
+               "(docs/idem-run.md)");
+  const bigint next = update->ntimestep + 1 - firstStep_;
+  if (next % every_ != 0 || next / every_ != resumeExchange_) {
+    const std::string msg = std::string(kStyle) +
+                            ": the restart file read stands before DEM step " +
+                            std::to_string(update->ntimestep + 1) + ", not before exchange " +
+                            std::to_string(resumeExchange_) + " of the checkpoint idem-run resumes";
+    error->all(FLERR, msg.c_str());
+  }
+}
+
+void FixCoupleFoam::applyRestoredForces() {
+  // every rank gets every restored atom (atoms may have moved rank since read_restart), once
+  const int mine = static_cast<int>(restoredTags_.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  const int total = offsets.back() + counts.back();
+  std::vector<int> tags(total);
+  MPI_Allgatherv(restoredTags_.data(), mine, MPI_INT, tags.data(), counts.data(), offsets.data(),
+                 MPI_INT, world);
+  for (int r = 0; r < comm->nprocs; ++r) {
+    counts[r] *= kRestartColumns;
+    offsets[r] *= kRestartColumns;
+  }
+  std::vector<double> columns(static_cast<size_t>(total) * kRestartColumns);
+  MPI_Allgatherv(restoredColumns_.data(), mine * kRestartColumns, MPI_DOUBLE, columns.data(),
+                 counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::unordered_map<int, int> row;
+  for (int n = 0; n < total; ++n) row[tags[n]] = n;
+  restoredTags_.clear();
+  restoredColumns_.clear();
+
+  // The step written had computed its forces with the half-step velocity; this setup computed
+  // them with the full-step one (damping, tangential and implicit-drag forces differ): the
+  // stored totals replace them, unless a fix after this one still adds forces in its setup.
+  const bool totals = !forceFixAfterThis();
+  applyForces();  // no channel yet: sizes the output array and zeroes it
+  double** f = atom->f;
+  double** torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const auto it = row.find(atom->tag[i]);
+    if (!(atom->mask[i] & groupbit) || it == row.end()) continue;
+    const double* c = &columns[static_cast<size_t>(it->second) * kRestartColumns];
+    std::copy_n(c, kPerAtomColumns, perAtom_[i]);
+    for (int k = 0; k < 3; ++k) {
+      f[i][k] = totals ? c[kPerAtomColumns + k] : f[i][k] + c[k];
+      if (totals && torque) torque[i][k] = c[kPerAtomColumns + 3 + k];
+      localForce_[k] += c[k];
+    }
+  }
+}
+
+bool FixCoupleFoam::forceFixAfterThis() const {
+  bool after = false;
+  for (int i = 0; i < modify->nfix; ++i) {
+    if (modify->fix[i] == this) {
+      after = true;
+    } else if (after && (modify->fix[i]->setmask() & FixConst::POST_FORCE)) {
+      if (comm->me == 0)
+        error->warning(FLERR, (std::string(kStyle) + ": fix " + modify->fix[i]->id +
+                               " after this fix adds forces: the resumed run applies the fluid "
+                               "force of the step written, but not its other forces as they were "
+                               "(round-off and velocity-dependent differences; define fix " +
+                               modify->fix[i]->id + " before fix " + id + ")")
+                                  .c_str());
+      return true;
+    }
+  }
+  return false;
+}
+
+void FixCoupleFoam::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  const double state[kGlobalRestartValues] = {static_cast<double>(firstStep_),
+                                              static_cast<double>(lastExchange_),
+                                              coupled_ ? 1.0 : 0.0,
+                                              static_cast<double>(every_),
+                                              update->atime,
+                                              static_cast<double>(update->atimestep)};
+  const int size = sizeof state;
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(state, sizeof state, 1, fp);
+}
+
+// Taken only when idem-run resumes (IDEM_RESUME_EXCHANGE): a restart file read otherwise starts a
+// new exchange sequence at the next setup, as without checkpoints.
+void FixCoupleFoam::restart(char* buf) {
+  if (resumeExchange_ < 0) return;
+  double state[kGlobalRestartValues];
+  std::memcpy(state, buf, sizeof state);
+  if (static_cast<int>(state[3]) != every_) {
+    const std::string msg = std::string(kStyle) + ": 'every " + std::to_string(every_) +
+                            "' but the checkpoint was written with every " +
+                            std::to_string(static_cast<int>(state[3])) + "; resume with the same";
+    error->all(FLERR, msg.c_str());
+  }
+  firstStep_ = static_cast<bigint>(state[0]);
+  lastExchange_ = static_cast<bigint>(state[1]);
+  coupled_ = state[2] != 0.0;
+  restoredClock_[0] = state[4];
+  restoredClock_[1] = state[5];
+  restored_ = true;
+}
+
+int FixCoupleFoam::pack_restart(int i, double* buf) {
+  buf[0] = kRestartColumns + 1;  // LAMMPS convention: the count, itself included
+  for (int k = 0; k < kPerAtomColumns; ++k) buf[k + 1] = i < nmax_ ? perAtom_[i][k] : 0.0;
+  for (int k = 0; k < 3; ++k) {
+    buf[kPerAtomColumns + 1 + k] = atom->f[i][k];
+    buf[kPerAtomColumns + 4 + k] = atom->torque ? atom->torque[i][k] : 0.0;
+  }
+  return kRestartColumns + 1;
+}
+
+void FixCoupleFoam::unpack_restart(int nlocal, int nth) {
+  if (resumeExchange_ < 0) return;
+  const double* extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[m]);
+  if (static_cast<int>(extra[m]) != kRestartColumns + 1)
+    error->one(FLERR, "fix couple/foam: per-atom restart data of another layout");
+  restoredTags_.push_back(atom->tag[nlocal]);
+  restoredColumns_.insert(restoredColumns_.end(), extra + m + 1, extra + m + 1 + kRestartColumns);
+}
+
+int FixCoupleFoam::size_restart(int) { return kRestartColumns + 1; }
+
+int FixCoupleFoam::maxsize_restart() { return kRestartColumns + 1; }
