@@ -303,6 +303,8 @@ bool FixWallHertzMindlin::wallFrame(const Vec3& x, Vec3& point, Vec3& normal) co
       normal[d] = x[d] >= wall ? 1.0 : -1.0;  // planes act from either side
       return true;
     }
+    case Primitive::Mesh:  // meshContacts, not wallFrame
+      return false;
     case Primitive::ZCylinder: {
       const double cx = axis_[0] + displacement_[0], cy = axis_[1] + displacement_[1];
       Vec3 radial(x[0] - cx, x[1] - cy, 0.0);
