@@ -40,20 +40,4 @@ TwistingMoment twistingMoment(const ContactKinematics& k, const PairParameters& 
   return out;
 }
 
-ContactForce contactStep(TangentialLaw law, TwistingModel twisting, const ContactKinematics& k,
-                         double patchArea, const PairParameters& p, double* record, double dt,
-                         bool updateHistory, double& moment) {
-  ContactForce result = contactLaw(law, k, p, record, dt, updateHistory);
-  result.history.toArray(record);
-  moment = 0.0;
-  if (twisting == TwistingModel::Patch) {
-    double& theta = record[TangentialHistory::kSize];
-    const TwistingMoment t = twistingMoment(k, p, result.normalForceMagnitude, patchArea, theta, dt,
-                                            updateHistory);
-    theta = t.twist;
-    moment = t.moment;
-  }
-  return result;
-}
-
 }  // namespace idem::contact

@@ -74,8 +74,21 @@ inline int lawRecordSize(TwistingModel twisting) {
 /// One step of a contact from its law record (lawRecordSize doubles): the tangential law
 /// (contactLaw) and, with `Patch`, (T1)-(T3) on record[TangentialHistory::kSize]; the record is
 /// updated in place. `moment` receives the twisting moment on body i about +n (0 with `Off`).
-ContactForce contactStep(TangentialLaw law, TwistingModel twisting, const ContactKinematics& k,
-                         double patchArea, const PairParameters& p, double* record, double dt,
-                         bool updateHistory, double& moment);
+/// Inline: it is on every contact's path, and the law's dispatch folds into the force loop.
+inline ContactForce contactStep(TangentialLaw law, TwistingModel twisting, const ContactKinematics& k,
+                                double patchArea, const PairParameters& p, double* record, double dt,
+                                bool updateHistory, double& moment) {
+  ContactForce result = contactLaw(law, k, p, record, dt, updateHistory);
+  result.history.toArray(record);
+  moment = 0.0;
+  if (twisting == TwistingModel::Patch) {
+    double& theta = record[TangentialHistory::kSize];
+    const TwistingMoment t = twistingMoment(k, p, result.normalForceMagnitude, patchArea, theta, dt,
+                                            updateHistory);
+    theta = t.twist;
+    moment = t.moment;
+  }
+  return result;
+}
 
 }  // namespace idem::contact
