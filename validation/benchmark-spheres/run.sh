@@ -48,33 +48,35 @@ echo "settling 5200 spheres for $SETTLE_STEPS steps (stock model) ..."
 
 RUNS="$WORK/runs.csv"
 echo "run,model,executable,repeat,atoms,steps,loop_s,pair_s,max_rss_kb,load1" > "$RUNS"
-# run: executable, model, input, extra variables. walls_* / nowalls_*: the walls-alone scene
+# The walls alone run WALL_STEPS (5 x NSTEPS) steps: 1600 grains make a short loop.
+WALL_STEPS=$((5 * NSTEPS))
+# run: executable, model, input, steps, extra variables. walls_* / nowalls_*: the walls-alone scene
 # (walls.in) with and without the five wall fixes; their difference is the walls' cost.
 spec() {
   case $1 in
-    idem) echo "$IDEM idem bench.in" ;;
-    idemhist) echo "$IDEM idemhist bench.in" ;;
-    stock) echo "$IDEM stock bench.in" ;;
-    plain) echo "$STOCK stock bench.in" ;;
-    walls_*) echo "$IDEM ${1#walls_} walls.in -var part model" ;;
-    nowalls_*) echo "$IDEM ${1#nowalls_} walls.in -var part pair" ;;
+    idem) echo "$IDEM idem bench.in $NSTEPS" ;;
+    idemhist) echo "$IDEM idemhist bench.in $NSTEPS" ;;
+    stock) echo "$IDEM stock bench.in $NSTEPS" ;;
+    plain) echo "$STOCK stock bench.in $NSTEPS" ;;
+    walls_*) echo "$IDEM ${1#walls_} walls.in $WALL_STEPS -var part model" ;;
+    nowalls_*) echo "$IDEM ${1#nowalls_} walls.in $WALL_STEPS -var part pair" ;;
   esac
 }
 for rep in $(seq 1 "$REPEATS"); do
   for run in idem idemhist stock plain walls_idem walls_idemhist walls_stock nowalls_idem nowalls_idemhist nowalls_stock; do
-    read -r exe model input extra <<< "$(spec $run)"
+    read -r exe model input steps extra <<< "$(spec $run)"
     load1="$(cut -d' ' -f1 /proc/loadavg)"
     tag="${run}_${rep}"
     # shellcheck disable=SC2086
     /usr/bin/time -v "$exe" -in "$HERE/$input" -var data settled.data -var dir "$HERE" -var model $model \
-      -var nsteps "$NSTEPS" $extra -log "$tag.log" -screen "$tag.screen" 2> "$tag.time" \
+      -var nsteps "$steps" $extra -log "$tag.log" -screen "$tag.screen" 2> "$tag.time" \
       || fail "$run run $rep failed (see $WORK/$tag.screen)"
     loop="$(awk '/^Loop time of/ {print $4}' "$tag.screen" | tail -1)"
     atoms="$(sed -n 's/^Loop time of .* with \([0-9]*\) atoms.*/\1/p' "$tag.screen" | tail -1)"
     pair="$(awk '/^Pair  time/ {print $5}' "$tag.screen" | tail -1)"
     rss="$(awk -F': ' '/Maximum resident set size/ {print $2}' "$tag.time")"
     [ -n "$loop" ] && [ -n "$pair" ] && [ -n "$rss" ] || fail "could not read the timings of $tag"
-    echo "$run,$model,$exe,$rep,$atoms,$NSTEPS,$loop,$pair,$rss,$load1" >> "$RUNS"
+    echo "$run,$model,$exe,$rep,$atoms,$steps,$loop,$pair,$rss,$load1" >> "$RUNS"
     printf '  %-16s repeat %d: loop %8.3f s  pair %8.3f s  max RSS %7d kB  (load %s)\n' "$run" "$rep" "$loop" "$pair" "$rss" "$load1"
   done
 done

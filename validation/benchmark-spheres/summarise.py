@@ -30,11 +30,11 @@ for r in rows:
     n = int(r["atoms"]) * int(r["steps"])
     loop, pair, rss = float(r["loop_s"]), float(r["pair_s"]), int(r["max_rss_kb"])
     b = best.setdefault(r["run"], {"loop": loop, "pair": pair, "rss": rss, "n": n, "atoms": int(r["atoms"]),
-                                   "reps": 0, "loads": []})
+                                   "steps": int(r["steps"]), "reps": 0, "loads": []})
     b["loop"], b["pair"], b["rss"] = min(b["loop"], loop), min(b["pair"], pair), max(b["rss"], rss)
     b["reps"] += 1
     b["loads"].append(r["load1"])
-steps = int(rows[0]["steps"])
+steps = int(next(r for r in rows if r["run"] == "idem")["steps"])
 
 label = {"idem": "liggghts-idem, pair hertz/mindlin + wall/hertz/mindlin",
          "idemhist": "liggghts-idem, pair hertz/mindlin tangential history + wall/hertz/mindlin tangential history",
@@ -48,7 +48,7 @@ walls = {}
 for model in ("idem", "idemhist", "stock"):
     w, nw = best.get("walls_" + model), best.get("nowalls_" + model)
     if w and nw:
-        walls[model] = (w["loop"] - nw["loop"]) / (WALL_CONTACTS * steps)
+        walls[model] = (w["loop"] - nw["loop"]) / (WALL_CONTACTS * w["steps"])
 wall_ratio = {m: walls[m] / walls["stock"] for m in walls}
 verdicts = []
 for run, target in TARGETS.items():
@@ -97,7 +97,7 @@ for run in packing:
         b["rss"] / 1024.0))
 md.append("\nThe walls alone (walls.in: %d spheres resting apart on the floor, five walls, %d steps): "
           "loop with the walls minus the same run without them, per wall contact and step:\n\n" %
-          (WALL_CONTACTS, steps))
+          (WALL_CONTACTS, best["walls_stock"]["steps"]))
 md.append("| walls | ns per wall contact-step | vs stock wall/gran |\n|---|---:|---:|\n")
 for m in walls:
     md.append("| %s | %.1f | %.3f |\n" % ({"idem": "wall/hertz/mindlin", "idemhist": "wall/hertz/mindlin tangential history",
