@@ -62,7 +62,7 @@ if ! bash "$IDEM_RUN" -q -c 0.05 --keep 3 --resume "$c" > "$SCRATCH/resumed.log"
     bad "A: the resumed run failed"; tail -n 20 "$SCRATCH/resumed.log"
 else
     t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$SCRATCH/resumed.log")"
-    if awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.05 + 0.001 + 1e-9 && b <= a)}'; then
+    if awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.05 + 0.001 + 1e-9 && b <= a + 1e-9)}'; then
         ok "A: killed at CFD time $t_kill s, resumed from $t_res s (lost $(awk -v a="$t_kill" -v b="$t_res" 'BEGIN {print a - b}') s <= one interval 0.05 s + one CFD step)"
     else bad "A: killed at CFD time $t_kill s but resumed from '$t_res' s (interval 0.05 s)"; fi
     same_series "$ref" "$c" "A"
