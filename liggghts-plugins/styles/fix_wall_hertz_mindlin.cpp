@@ -366,6 +366,9 @@ void FixWallHertzMindlin::post_force(int) {
       zeroRecord(i, record);
       continue;
     }
+    if (options_.twisting != idem::contact::TwistingModel::Off)  // the wall does not spin
+      contact.kinematics.twistRate =
+          idem::contact::twistRate(toVec3(atom->omega[i]), Vec3::Zero(), contact.kinematics.normal);
     if (record < 0)
       record = history_->recordIndex(i, 0, true);
     else

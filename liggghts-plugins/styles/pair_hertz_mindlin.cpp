@@ -298,6 +298,9 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
         continue;
       }
       if (!keepsGeometry) openRecords();
+      if (options_.twisting != idem::contact::TwistingModel::Off)
+        contact.kinematics.twistRate = idem::contact::twistRate(toVec3(atom->omega[a]), toVec3(atom->omega[b]),
+                                                                contact.kinematics.normal);
 
       // (no history update in the setup's force evaluation under `tangential history`, as LIGGGHTS)
       double twisting = 0.0;

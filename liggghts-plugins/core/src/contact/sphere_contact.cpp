@@ -17,7 +17,6 @@ std::optional<Contact> sphereWallContact(const BodyState& i, double radiusI, con
   c.leverI = -(radiusI - 0.5 * overlap) * wallNormal;
   c.leverJ = Vec3::Zero();
   k.relativeVelocity = i.velocity + i.angularVelocity.cross(c.leverI) - wallVelocity;
-  k.twistRate = i.angularVelocity.dot(wallNormal);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   k.equivalentRadius = equivalentRadius(2.0 * radiusI, kInf);
   k.effectiveMass = effectiveMass(i.mass, kInf);

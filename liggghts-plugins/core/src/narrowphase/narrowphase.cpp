@@ -28,7 +28,6 @@ std::optional<contact::Contact> makeContact(const ContactResult& result,
   c.leverJ = result.contactPoint - j.position;
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
-  k.twistRate = (i.angularVelocity - j.angularVelocity).dot(k.normal);
   k.equivalentRadius = contact::equivalentRadius(diameterI, diameterJ);  // eq. 10
   k.effectiveMass = contact::effectiveMass(i.mass, j.mass);              // eq. 9
   return c;

@@ -137,7 +137,7 @@ struct ContactKinematics {
   Vec3 relativeVelocity = Vec3::Zero();  ///< v_i - v_j at the contact point
   double equivalentRadius = 0.0;      ///< R*, eq. 10
   double effectiveMass = 0.0;         ///< m*, eq. 9
-  double twistRate = 0.0;             ///< (omega_i - omega_j) . normal (twisting.h)
+  double twistRate = 0.0;             ///< (omega_i - omega_j) . normal: set only for twisting (twisting.h)
   /// The normal dashpot's stiffness over the Hertz k_n of `overlap` (eq. 7 uses k_n: 1). A
   /// contact made of several Hertz springs in parallel (fix wall/polyhedron's corners,
   /// `dashpot corners`) passes the sum of their stiffnesses over k_n, so that each spring has

@@ -44,7 +44,6 @@ inline std::optional<Contact> sphereSphereContact(const BodyState& i, double rad
   c.leverJ = (radiusJ - 0.5 * k.overlap) * k.normal;
   k.relativeVelocity = (i.velocity + i.angularVelocity.cross(c.leverI)) -
                        (j.velocity + j.angularVelocity.cross(c.leverJ));
-  k.twistRate = (i.angularVelocity - j.angularVelocity).dot(k.normal);
   k.equivalentRadius = equivalentRadius(2.0 * radiusI, 2.0 * radiusJ);
   k.effectiveMass = effectiveMass(i.mass, j.mass);
   return c;

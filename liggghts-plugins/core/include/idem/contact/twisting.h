@@ -60,6 +60,13 @@ TwistingMoment twistingMoment(const ContactKinematics& k, const PairParameters& 
                               double normalForce, double patchArea, double twist, double dt,
                               bool updateHistory);
 
+/// w_n of (T3), the relative spin about the normal. The geometry layer leaves
+/// ContactKinematics::twistRate at 0; a style with twisting on sets it from this (a scene
+/// without twisting pays nothing for it).
+inline double twistRate(const Vec3& angularVelocityI, const Vec3& angularVelocityJ, const Vec3& normal) {
+  return (angularVelocityI - angularVelocityJ).dot(normal);
+}
+
 /// Twisting models a hertz/mindlin style can use (keyword `twisting_friction`).
 enum class TwistingModel {
   Off,    ///< the paper's single-point law: no moment about the normal (the default)
