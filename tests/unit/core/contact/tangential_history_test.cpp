@@ -152,15 +152,17 @@ TEST(TangentialHistoryLaw, DispatchKeepsMindlinDeresiewiczBitIdentical) {
   h.state = TangentialHistory::Unloading;
   double record[TangentialHistory::kSize];
   h.toArray(record);
-  const auto a = hertzMindlin(k, p, h, 1e-6);
+  // A step: hertzMindlin over dt. A run's setup (no update): the force of the stored spring
+  // (no increment: dt 0) and the record handed back unchanged.
   for (bool update : {true, false}) {
+    const auto a = hertzMindlin(k, p, h, update ? 1e-6 : 0.0);
     const auto b = contactLaw(TangentialLaw::MindlinDeresiewicz, k, p, record, 1e-6, update);
     for (int d = 0; d < 3; ++d) {
       EXPECT_EQ(a.normalForce[d], b.normalForce[d]);
       EXPECT_EQ(a.tangentialForce[d], b.tangentialForce[d]);
     }
     double ra[TangentialHistory::kSize], rb[TangentialHistory::kSize];
-    a.history.toArray(ra);
+    (update ? a.history : h).toArray(ra);
     b.history.toArray(rb);
     for (int d = 0; d < TangentialHistory::kSize; ++d) EXPECT_EQ(ra[d], rb[d]);
   }

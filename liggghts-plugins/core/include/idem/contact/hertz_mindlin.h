@@ -196,13 +196,21 @@ ContactForce hertzHistory(const ContactKinematics& k, const PairParameters& p, c
                           double dt, bool updateHistory);
 
 /// One step of the selected law from the contact's flat record (TangentialHistory::kSize
-/// doubles): the single call of the force loops. updateHistory matters to `History` only.
+/// doubles): the single call of the force loops. With updateHistory false (a run's setup)
+/// neither law advances its history.
 inline ContactForce contactLaw(TangentialLaw law, const ContactKinematics& k,
                                const PairParameters& p, const double* record, double dt,
                                bool updateHistory) {
   if (law == TangentialLaw::History)
     return hertzHistory(k, p, Vec3(record[0], record[1], record[2]), dt, updateHistory);
-  return hertzMindlin(k, p, TangentialHistory::fromArray(record), dt);
+  const TangentialHistory stored = TangentialHistory::fromArray(record);
+  if (updateHistory) return hertzMindlin(k, p, stored, dt);
+  // A run's setup (LIGGGHTS's `shearupdate` 0): the force of the stored spring, no increment,
+  // and the record unchanged, so that a run continued by another `run` (or resumed from a
+  // checkpoint) advances each contact once per step, as one run does.
+  ContactForce setup = hertzMindlin(k, p, stored, 0.0);
+  setup.history = stored;
+  return setup;
 }
 
 }  // namespace idem::contact
