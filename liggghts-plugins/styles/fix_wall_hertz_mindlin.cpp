@@ -333,6 +333,14 @@ bool FixWallHertzMindlin::touching(int i, idem::contact::Contact& contact) {
   return contactOf(i, point, normal, contact);
 }
 
+void FixWallHertzMindlin::applyToAtom(int i, const Vec3& force, const Vec3& moment) {
+  for (int d = 0; d < 3; ++d) {
+    atom->f[i][d] += force[d];
+    atom->torque[i][d] += moment[d];
+    localForce_[d] -= force[d];  // the wall's reaction
+  }
+}
+
 void FixWallHertzMindlin::zeroRecord(int i, long& record) {
   if (record == kAbsent) return;
   if (record == kUnknown) record = history_->recordIndex(i, 0, false);
@@ -341,8 +349,6 @@ void FixWallHertzMindlin::zeroRecord(int i, long& record) {
 }
 
 void FixWallHertzMindlin::post_force(int) {
-  double** f = atom->f;
-  double** torque = atom->torque;
   const int* type = atom->type;
   const double dt = update->dt;
   localForce_[0] = localForce_[1] = localForce_[2] = 0.0;
@@ -380,12 +386,7 @@ void FixWallHertzMindlin::post_force(int) {
         materials_.pair(type[i], materialType_), values, dt, !update->setupflag, twisting);
     const Vec3 force = result.normalForce + result.tangentialForce;
     // whole force (see pair hertz/mindlin) and the twisting couple
-    const Vec3 moment = contact.leverI.cross(force) + twisting * contact.kinematics.normal;
-    for (int d = 0; d < 3; ++d) {
-      f[i][d] += force[d];
-      torque[i][d] += moment[d];
-      localForce_[d] -= force[d];
-    }
+    applyToAtom(i, force, contact.leverI.cross(force) + twisting * contact.kinematics.normal);
   }
   // The first sweep over a new list of candidates erases the records of every atom it did not
   // visit; until the next list, only candidates make records, and an opened contact's record
@@ -438,8 +439,6 @@ double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
 }
 
 void FixWallHertzMindlin::meshPostForce() {
-  double** f = atom->f;
-  double** torque = atom->torque;
   const int* type = atom->type;
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -457,12 +456,7 @@ void FixWallHertzMindlin::meshPostForce() {
                                                     record, update->dt, !update->setupflag);
       result.history.toArray(record);
       const Vec3 force = result.normalForce + result.tangentialForce;
-      const Vec3 moment = c.contact.leverI.cross(force);
-      for (int d = 0; d < 3; ++d) {
-        f[i][d] += force[d];
-        torque[i][d] += moment[d];
-        localForce_[d] -= force[d];
-      }
+      applyToAtom(i, force, c.contact.leverI.cross(force));
     }
   }
   history_->endSweep();

@@ -101,6 +101,8 @@ class FixWallHertzMindlin : public Fix {
   bool touching(int i, idem::contact::Contact& contact);
   /// An opened contact: the record of candidate i, if any, is zeroed in place.
   void zeroRecord(int i, long& record);
+  /// A contact's force and moment on local atom i, and the reaction into the wall's total.
+  void applyToAtom(int i, const idem::contact::Vec3& force, const idem::contact::Vec3& moment);
   void meshPostForce();
   /// The history record of a mesh contact: under its key, else taken over from a member's.
   double* meshRecord(int i, const MeshContact& c);
