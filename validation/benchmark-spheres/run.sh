@@ -52,14 +52,17 @@ echo "run,model,executable,repeat,atoms,steps,loop_s,pair_s,max_rss_kb,load1" > 
 WALL_STEPS=$((5 * NSTEPS))
 # run: executable, model, input, steps, extra variables. walls_* / nowalls_*: the walls-alone scene
 # (walls.in) with and without the five wall fixes; their difference is the walls' cost.
+# idemhist is model idem with stock's tangential law
+model_of() { [ "$1" = idemhist ] && echo idem || echo "$1"; }
+law_of() { [ "$1" = idemhist ] && echo "-var tangential history"; }
 spec() {
   case $1 in
     idem) echo "$IDEM idem bench.in $NSTEPS" ;;
-    idemhist) echo "$IDEM idemhist bench.in $NSTEPS" ;;
+    idemhist) echo "$IDEM idem bench.in $NSTEPS -var tangential history" ;;
     stock) echo "$IDEM stock bench.in $NSTEPS" ;;
     plain) echo "$STOCK stock bench.in $NSTEPS" ;;
-    walls_*) echo "$IDEM ${1#walls_} walls.in $WALL_STEPS -var part model" ;;
-    nowalls_*) echo "$IDEM ${1#nowalls_} walls.in $WALL_STEPS -var part pair" ;;
+    walls_*) echo "$IDEM $(model_of ${1#walls_}) walls.in $WALL_STEPS -var part model $(law_of ${1#walls_})" ;;
+    nowalls_*) echo "$IDEM $(model_of ${1#nowalls_}) walls.in $WALL_STEPS -var part pair $(law_of ${1#nowalls_})" ;;
   esac
 }
 for rep in $(seq 1 "$REPEATS"); do

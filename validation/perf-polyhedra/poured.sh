@@ -81,7 +81,6 @@ WORK="$(cd "$WORK" && pwd)"
 # a copy of the executable: a relink during the run cannot mix binaries
 cp "$SRC" "$WORK/liggghts-idem"
 cp "$HERE"/stock.styles "$HERE"/stock.walls "$HERE"/sphere.styles "$HERE"/sphere.walls \
-   "$HERE"/spherehist.styles "$HERE"/spherehist.walls \
    "$HERE"/polyhedron.styles "$HERE"/polyhedron.walls "$WORK/"
 STAMP="$RES/${TAG}_stamp.txt"; [ $TIMING = 0 ] && STAMP="$RES/${TAG}_memory_stamp.txt"
 # asked before the stamp is rewritten (it lies in this repository)
@@ -110,7 +109,8 @@ launch() {  # NAME INPUT VAR VALUE ...: one LIGGGHTS process under /usr/bin/time
       > "$name.screen" 2> "$name.time" < /dev/null \
       || { tail -n 20 "$name.screen" >&2; tail -n 5 "$name.time" >&2; echo "poured.sh: run $name failed" >&2; exit 1; }
 }
-kind_of() { case "$1" in stock|sphere|spherehist) echo "$1" ;; ar*) echo polyhedron ;; esac; }
+kind_of() { case "$1" in stock|sphere) echo "$1" ;; spherehist) echo sphere ;; ar*) echo polyhedron ;; esac; }
+tang_of() { [ "$1" = spherehist ] && echo history || echo mindlin_deresiewicz; }  # sphere.styles
 ar_of() { case "$1" in ar*) echo "${1#ar}" | sed 's/^1$/1.0/; s/^2$/2.0/' ;; *) echo 1.0 ;; esac; }
 pour() {  # SCENE: settle a bed (or take it from POURED_RESTARTS)
   local s=$1
@@ -128,8 +128,8 @@ pour() {  # SCENE: settle a bed (or take it from POURED_RESTARTS)
 timed() {  # SCENE BED
   local s=$1 bed=$2 census=1
   [ "$s" = stock ] && census=0   # stock styles: contacts counted from the snapshot (spheres)
-  launch "$s" in.poured_time KIND "$(kind_of "$s")" AR "$(ar_of "$s")" W "$W" RESTART "pour_$bed.restart" \
-      NWARM "$NWARM" NSTEP "$NSTEP" OUT "$s" CENSUS $census
+  launch "$s" in.poured_time KIND "$(kind_of "$s")" AR "$(ar_of "$s")" TANG "$(tang_of "$s")" W "$W" \
+      RESTART "pour_$bed.restart" NWARM "$NWARM" NSTEP "$NSTEP" OUT "$s" CENSUS $census
 }
 # Stage 1, untimed (pours, memory rows): POURED_JOBS processes at a time (default nproc);
 # longest first. Stage 2, timed: one process at a time, after stage 1 has finished.
