@@ -302,7 +302,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
         contact.kinematics.twistRate = idem::contact::twistRate(toVec3(atom->omega[a]), toVec3(atom->omega[b]),
                                                                 contact.kinematics.normal);
 
-      // (no history update in the setup's force evaluation under `tangential history`, as LIGGGHTS)
+      // (a run's setup advances no contact history, under either tangential law, as LIGGGHTS)
       double twisting = 0.0;
       const auto result = idem::contact::contactStep(
           options_.tangential, options_.twisting, contact.kinematics, contact.patchArea,
