@@ -30,9 +30,12 @@ FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d
   f.vertex = hintIsSupport ? hint : s.supportIndex(dl, hint);
   // Faces at the support vertex only: the face whose normal is globally nearest to d need
   // not touch the support vertex on a polyhedron with sharp, narrow normal cones.
+  // selects, not branches: which face wins is data, unpredictable from pair to pair
   for (int k : s.vertexFaces(f.vertex)) {
     const double c = s.faceNormals()[k].dot(dl);
-    if (c > f.faceCosine) f.faceCosine = c, f.face = k;
+    const bool better = c > f.faceCosine;
+    f.face = better ? k : f.face;
+    f.faceCosine = better ? c : f.faceCosine;
   }
   if (f.faceCosine >= bounds.cosine) {
     f.kind = Feature::Face;

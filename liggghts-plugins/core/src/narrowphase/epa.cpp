@@ -9,6 +9,7 @@
 // faces are oriented against an interior point (not against the origin), so a polytope
 // whose boundary passes within rounding of the origin still has well-defined signed
 // distances; a repeated support pair ends the expansion (exact for polytopes).
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -28,31 +29,41 @@ struct EpaFace {
   bool alive = true;
 };
 
+/// The face (a, b, c) of `verts`, its plane oriented by the winding; `fallbackNormal()` gives
+/// the normal of a degenerate face (asked only then).
+template <class Fallback>
+EpaFace makeFace(const SupportPoint* verts, int a, int b, int c, const Fallback& fallbackNormal) {
+  EpaFace f;
+  f.v[0] = a, f.v[1] = b, f.v[2] = c;
+  const Vec3 n = (verts[b].w - verts[a].w).cross(verts[c].w - verts[a].w);
+  const double len = n.norm();
+  if (len > 0.0 && std::isfinite(len)) {
+    f.n = n / len;
+    f.dist = f.n.dot(verts[a].w);
+  } else {
+    f.n = fallbackNormal();  // degenerate sliver: never selected, still part of the mesh
+    f.dist = kInf;
+  }
+  return f;
+}
+
+bool containsPair(const SupportPoint* verts, int count, const SupportPoint& w) {
+  for (int k = 0; k < count; ++k)
+    if (verts[k].ia == w.ia && verts[k].ib == w.ib) return true;
+  return false;
+}
+
 struct Polytope {
   std::vector<SupportPoint> verts;
   std::vector<EpaFace> faces;
 
-  /// `fallbackNormal()` gives the normal of a degenerate face (asked only then).
   template <class Fallback>
   int addFace(int a, int b, int c, const Fallback& fallbackNormal) {
-    EpaFace f;
-    f.v[0] = a, f.v[1] = b, f.v[2] = c;
-    const Vec3 n = (verts[b].w - verts[a].w).cross(verts[c].w - verts[a].w);
-    const double len = n.norm();
-    if (len > 0.0 && std::isfinite(len)) {
-      f.n = n / len;
-      f.dist = f.n.dot(verts[a].w);
-    } else {
-      f.n = fallbackNormal();  // degenerate sliver: never selected, still part of the mesh
-      f.dist = kInf;
-    }
-    faces.push_back(f);
+    faces.push_back(makeFace(verts.data(), a, b, c, fallbackNormal));
     return static_cast<int>(faces.size()) - 1;
   }
   bool contains(const SupportPoint& w) const {
-    for (const SupportPoint& p : verts)
-      if (p.ia == w.ia && p.ib == w.ib) return true;
-    return false;
+    return containsPair(verts.data(), static_cast<int>(verts.size()), w);
   }
   bool visible(const EpaFace& f, const Vec3& w) const { return f.n.dot(w - verts[f.v[0]].w) > 0.0; }
 };
@@ -103,9 +114,8 @@ bool blowUpToTetrahedron(const PosedPair& pair, Simplex& s, int& hintI, int& hin
   return true;
 }
 
-/// Phase 2: the tetrahedron as a closed, outward-oriented triangle mesh.
-void initialPolytope(const Simplex& s, Polytope& poly) {
-  for (int k = 0; k < 4; ++k) poly.verts.push_back(s.p[k]);
+/// Phase 2: the four faces of the tetrahedron `s.p`, outward, with their adjacency.
+void tetrahedronFaces(const Simplex& s, std::array<EpaFace, 4>& faces) {
   const Vec3 interior = 0.25 * (s.p[0].w + s.p[1].w + s.p[2].w + s.p[3].w);
   // Orientation: if vertex 3 lies on the positive side of (0,1,2), flip to (0,2,1).
   const Vec3 n012 = (s.p[1].w - s.p[0].w).cross(s.p[2].w - s.p[0].w);
@@ -113,15 +123,24 @@ void initialPolytope(const Simplex& s, Polytope& poly) {
   const int a = 0, b = flip ? 2 : 1, c = flip ? 1 : 2, d = 3;
   // Faces (a,b,c), (a,d,b), (b,d,c), (c,d,a): outward for a tetrahedron with d "above" -n(abc).
   const int tri[4][3] = {{a, b, c}, {a, d, b}, {b, d, c}, {c, d, a}};
-  for (const auto& t : tri)
-    poly.addFace(t[0], t[1], t[2], [&] {
-      return Vec3((0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized());
-    });
   // Adjacency of these four faces: edge k of face f, (v[k], v[k+1]), is shared reversed with
   // face kAdjacent[f][k] (e.g. (a,b) of face 0 is (b,a) of face 1); the same for either flip.
   constexpr int kAdjacent[4][3] = {{1, 2, 3}, {3, 2, 0}, {1, 3, 0}, {2, 1, 0}};
-  for (int f = 0; f < 4; ++f)
-    for (int k = 0; k < 3; ++k) poly.faces[f].adj[k] = kAdjacent[f][k];
+  for (int f = 0; f < 4; ++f) {
+    const int* t = tri[f];
+    faces[f] = makeFace(s.p.data(), t[0], t[1], t[2], [&] {
+      return Vec3((0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized());
+    });
+    for (int k = 0; k < 3; ++k) faces[f].adj[k] = kAdjacent[f][k];
+  }
+}
+
+/// The tetrahedron as a closed, outward-oriented triangle mesh.
+void initialPolytope(const Simplex& s, Polytope& poly) {
+  for (int k = 0; k < 4; ++k) poly.verts.push_back(s.p[k]);
+  std::array<EpaFace, 4> faces;
+  tetrahedronFaces(s, faces);
+  poly.faces.assign(faces.begin(), faces.end());
 }
 
 int closestFace(const Polytope& poly) {
@@ -182,11 +201,10 @@ void fanHorizon(Polytope& poly, const std::vector<HorizonEdge>& horizon, int wIn
       }
 }
 
-EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
+EpaResult finish(const SupportPoint* verts, int count, const EpaFace& face, int iterations,
+                 bool converged) {
   EpaResult r;
-  const EpaFace& face = poly.faces[f];
-  const SupportPoint &A = poly.verts[face.v[0]], &B = poly.verts[face.v[1]],
-                     &C = poly.verts[face.v[2]];
+  const SupportPoint &A = verts[face.v[0]], &B = verts[face.v[1]], &C = verts[face.v[2]];
   const Vec3 p = face.dist * face.n;  // foot of the origin on the face plane
   // Barycentric coordinates of p (Ericson 2005, sec. 3.4).
   const Vec3 v0 = B.w - A.w, v1 = C.w - A.w, v2 = p - A.w;
@@ -203,29 +221,44 @@ EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
   r.iterations = iterations;
   // facet tracking (gjk_epa.h): this face and the vertex farthest behind it
   int back = face.v[0];
-  double backHeight = face.n.dot(poly.verts[back].w);
-  for (int k = 0; k < static_cast<int>(poly.verts.size()); ++k) {
-    const double height = face.n.dot(poly.verts[k].w);
+  double backHeight = face.n.dot(verts[back].w);
+  for (int k = 0; k < count; ++k) {
+    const double height = face.n.dot(verts[k].w);
     if (height < backHeight) back = k, backHeight = height;
   }
   const int tetra[4] = {face.v[0], face.v[1], face.v[2], back};
-  for (int k = 0; k < 4; ++k) r.enclosing[k] = {poly.verts[tetra[k]].ia, poly.verts[tetra[k]].ib};
+  for (int k = 0; k < 4; ++k) r.enclosing[k] = {verts[tetra[k]].ia, verts[tetra[k]].ib};
   r.converged = converged;
   return r;
 }
 
 /// Phases 3-4 repeated from a closed polytope enclosing the origin until the closest face's
 /// support adds nothing (converged) or the iteration budget ends.
+EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
+  return finish(poly.verts.data(), static_cast<int>(poly.verts.size()), poly.faces[f], iterations,
+                converged);
+}
+
+/// How close to the face a support point counts as on it (exact for polytopes up to rounding).
+double convergenceTolerance(double scale) { return 1e-13 * scale; }
+
+/// The end test of an expansion step: the support `w` along the closest face's normal adds
+/// nothing to the polytope (a vertex pair it has, or no height above the face).
+bool supportAddsNothing(const SupportPoint* verts, int count, const EpaFace& face,
+                        const SupportPoint& w, double eps) {
+  return containsPair(verts, count, w) || face.n.dot(w.w) - face.dist <= eps;
+}
+
 EpaResult expand(const PosedPair& pair, Polytope& poly, int& hintI, int& hintJ, double scale,
                  int maxIterations) {
   thread_local std::vector<HorizonEdge> horizon;
-  const double eps = 1e-13 * scale;
+  const double eps = convergenceTolerance(scale);
   for (int it = 1; it <= maxIterations; ++it) {
     const int f = closestFace(poly);
     if (f < 0 || !std::isfinite(poly.faces[f].dist)) return EpaResult{};
-    const Vec3 n = poly.faces[f].n;
-    const SupportPoint w = minkowskiSupport(pair, n, hintI, hintJ);
-    if (poly.contains(w) || n.dot(w.w) - poly.faces[f].dist <= eps) {
+    const SupportPoint w = minkowskiSupport(pair, poly.faces[f].n, hintI, hintJ);
+    if (supportAddsNothing(poly.verts.data(), static_cast<int>(poly.verts.size()), poly.faces[f],
+                           w, eps)) {
       EpaResult r = finish(poly, f, it, true);
       r.support = w;
       return r;
@@ -261,10 +294,28 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
 bool epaFromEnclosing(const PosedPair& pair, const Simplex& tetrahedron, int& hintI, int& hintJ,
                       double scale, int maxIterations, EpaResult& result) {
   if (tetrahedron.size != 4) return false;
+  std::array<EpaFace, 4> faces;
+  tetrahedronFaces(tetrahedron, faces);
+  for (const EpaFace& face : faces)
+    if (!(face.dist > 0.0 && std::isfinite(face.dist))) return false;
+  // A lasting contact nearly always ends at the first step (the tracked face is still the
+  // penetrated face of A - B): that step on the tetrahedron alone, as expand() takes it, and
+  // the mesh only when the expansion goes on.
+  int f = 0;
+  for (int k = 1; k < 4; ++k)
+    if (faces[k].dist < faces[f].dist) f = k;
+  if (maxIterations >= 1) {
+    const int startI = hintI, startJ = hintJ;
+    const SupportPoint w = minkowskiSupport(pair, faces[f].n, hintI, hintJ);
+    if (supportAddsNothing(tetrahedron.p.data(), 4, faces[f], w, convergenceTolerance(scale))) {
+      result = finish(tetrahedron.p.data(), 4, faces[f], 1, true);
+      result.support = w;
+      return true;
+    }
+    hintI = startI, hintJ = startJ;
+  }
   Polytope& poly = emptyPolytope();
   initialPolytope(tetrahedron, poly);
-  for (const EpaFace& face : poly.faces)
-    if (!(face.dist > 0.0 && std::isfinite(face.dist))) return false;
   result = expand(pair, poly, hintI, hintJ, scale, maxIterations);
   return true;
 }
