@@ -41,6 +41,19 @@ void PairPolyhedronHertzMindlin::initGeometry() {
   shapes_ = FixPolyhedronShapes::find(modify, error, "pair polyhedron/hertz/mindlin");
 }
 
+void PairPolyhedronHertzMindlin::compute(int eflag, int vflag) {
+  const int nall = atom->nlocal + atom->nghost;
+  rotations_.resize(nall);
+  for (int i = 0; i < nall; ++i)
+    if (shapes_->isPolyhedron(i)) {
+      const double* q = shapes_->quaternion(i);
+      rotations_[i] = np::rotationOf(np::Quat(q[0], q[1], q[2], q[3]));
+    }
+  rotationsValid_ = true;
+  PairHertzMindlin::compute(eflag, vflag);
+  rotationsValid_ = false;
+}
+
 bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory,
                                            idem::contact::Contact& contact) {
   const bool polyA = shapes_->isPolyhedron(a), polyB = shapes_->isPolyhedron(b);
@@ -55,6 +68,7 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     const double* q = shapes_->quaternion(i);
     bi.pose.position = toVec3(x[i]);
     bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
+    if (rotationsValid_) bi.rotation = &rotations_[i];
     return bi;
   };
   np::ContactResult result;

@@ -5,6 +5,8 @@
 #ifndef LMP_PAIR_POLYHEDRON_HERTZ_MINDLIN_H
 #define LMP_PAIR_POLYHEDRON_HERTZ_MINDLIN_H
 
+#include <vector>
+
 #include "idem/narrowphase/narrowphase.h"
 #include "pair_hertz_mindlin.h"
 
@@ -22,6 +24,7 @@ class FixPolyhedronShapes;
 class PairPolyhedronHertzMindlin : public PairHertzMindlin {
  public:
   explicit PairPolyhedronHertzMindlin(class LAMMPS* lmp) : PairHertzMindlin(lmp) {}
+  void compute(int eflag, int vflag) override;
 
  protected:
   const char* styleName() const override { return "pair polyhedron/hertz/mindlin"; }
@@ -34,6 +37,10 @@ class PairPolyhedronHertzMindlin : public PairHertzMindlin {
  private:
   idem::narrowphase::NarrowPhaseOptions narrowPhase_;
   FixPolyhedronShapes* shapes_ = nullptr;
+  /// Each polyhedron's rotation matrix (local and ghost atoms), evaluated once per compute()
+  /// for all of its pairs; valid only inside compute().
+  std::vector<idem::narrowphase::Mat3> rotations_;
+  bool rotationsValid_ = false;
 };
 
 }  // namespace LAMMPS_NS

@@ -62,7 +62,7 @@ void clipPolygonByPlane(const std::vector<Vec3>& polygon, const Vec3& p, const V
   if (n == 0) return;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& a = polygon[k];
-    const Vec3& b = polygon[(k + 1) % n];
+    const Vec3& b = polygon[k + 1 < n ? k + 1 : 0];
     const double sa = (a - p).dot(m), sb = (b - p).dot(m);
     if (sa >= 0.0) out.push_back(a);
     if ((sa >= 0.0) != (sb >= 0.0)) {
@@ -122,9 +122,10 @@ void clipToReferencePrism(std::vector<Vec3>& incident, const std::vector<Vec3>& 
   Vec3 centre = Vec3::Zero();
   for (const Vec3& p : reference) centre += p;
   centre /= static_cast<double>(reference.size());
-  for (std::size_t k = 0; k < reference.size() && !incident.empty(); ++k) {
+  const std::size_t n = reference.size();
+  for (std::size_t k = 0; k < n && !incident.empty(); ++k) {
     const Vec3& a = reference[k];
-    const Vec3& b = reference[(k + 1) % reference.size()];
+    const Vec3& b = reference[k + 1 < n ? k + 1 : 0];
     Vec3 m = normal.cross(b - a);
     if (m.dot(centre - a) < 0.0) m = -m;  // inward side plane
     clipPolygonByPlane(incident, a, m, clipped);

@@ -32,8 +32,8 @@ struct EpaFace {
 /// The face (a, b, c) of `verts`, its plane oriented by the winding; `fallbackNormal()` gives
 /// the normal of a degenerate face (asked only then).
 template <class Fallback>
-EpaFace makeFace(const SupportPoint* verts, int a, int b, int c, const Fallback& fallbackNormal) {
-  EpaFace f;
+void setFace(EpaFace& f, const SupportPoint* verts, int a, int b, int c,
+             const Fallback& fallbackNormal) {
   f.v[0] = a, f.v[1] = b, f.v[2] = c;
   const Vec3 n = (verts[b].w - verts[a].w).cross(verts[c].w - verts[a].w);
   const double len = n.norm();
@@ -44,7 +44,6 @@ EpaFace makeFace(const SupportPoint* verts, int a, int b, int c, const Fallback&
     f.n = fallbackNormal();  // degenerate sliver: never selected, still part of the mesh
     f.dist = kInf;
   }
-  return f;
 }
 
 bool containsPair(const SupportPoint* verts, int count, const SupportPoint& w) {
@@ -59,7 +58,8 @@ struct Polytope {
 
   template <class Fallback>
   int addFace(int a, int b, int c, const Fallback& fallbackNormal) {
-    faces.push_back(makeFace(verts.data(), a, b, c, fallbackNormal));
+    faces.emplace_back();
+    setFace(faces.back(), verts.data(), a, b, c, fallbackNormal);
     return static_cast<int>(faces.size()) - 1;
   }
   bool contains(const SupportPoint& w) const {
@@ -128,7 +128,7 @@ void tetrahedronFaces(const Simplex& s, std::array<EpaFace, 4>& faces) {
   constexpr int kAdjacent[4][3] = {{1, 2, 3}, {3, 2, 0}, {1, 3, 0}, {2, 1, 0}};
   for (int f = 0; f < 4; ++f) {
     const int* t = tri[f];
-    faces[f] = makeFace(s.p.data(), t[0], t[1], t[2], [&] {
+    setFace(faces[f], s.p.data(), t[0], t[1], t[2], [&] {
       return Vec3((0.5 * (s.p[t[0]].w + s.p[t[1]].w) - interior).normalized());
     });
     for (int k = 0; k < 3; ++k) faces[f].adj[k] = kAdjacent[f][k];

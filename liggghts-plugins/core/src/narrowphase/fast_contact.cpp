@@ -15,6 +15,8 @@ namespace {
 constexpr std::uint64_t kIndexBase = SeparationCache::kMaxIndex + 1;  // 2^13
 constexpr std::uint64_t kPairBase = kIndexBase * kIndexBase;          // 2^26
 bool packable(int index) { return index >= 0 && index <= SeparationCache::kMaxIndex; }
+// through the signed type: one instruction each way on x86-64 (the words are below 2^53)
+double toDouble(std::uint64_t word) { return static_cast<double>(static_cast<std::int64_t>(word)); }
 }  // namespace
 
 void SeparationCache::toArray(double* out) const {
@@ -28,16 +30,18 @@ void SeparationCache::toArray(double* out) const {
   std::uint64_t pairs[4] = {0, 0, 0, 0};
   for (int k = 0; k < size; ++k) pairs[k] = simplex[k][0] + kIndexBase * simplex[k][1];
   const std::uint64_t hints = (packable(hintI) ? hintI : 0) + kIndexBase * (packable(hintJ) ? hintJ : 0);
-  out[3] = static_cast<double>(hints + kPairBase * static_cast<std::uint64_t>(size));
-  out[4] = static_cast<double>(pairs[0] + kPairBase * pairs[1]);
-  out[5] = static_cast<double>(pairs[2] + kPairBase * pairs[3]);
+  out[3] = toDouble(hints + kPairBase * static_cast<std::uint64_t>(size));
+  out[4] = toDouble(pairs[0] + kPairBase * pairs[1]);
+  out[5] = toDouble(pairs[2] + kPairBase * pairs[3]);
 }
 
 SeparationCache SeparationCache::fromArray(const double* in) {
   SeparationCache c;
   c.direction = Vec3(in[0], in[1], in[2]);
   c.valid = c.direction.squaredNorm() > 0.0;
-  auto word = [](double x) { return x >= 0.0 && x < 9.0e15 ? static_cast<std::uint64_t>(x) : 0; };
+  auto word = [](double x) {
+    return x >= 0.0 && x < 9.0e15 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(x)) : 0;
+  };
   const std::uint64_t w3 = word(in[3]), w4 = word(in[4]), w5 = word(in[5]);
   c.hintI = static_cast<int>(w3 % kIndexBase);
   c.hintJ = static_cast<int>((w3 / kIndexBase) % kIndexBase);

@@ -31,6 +31,9 @@ struct Pose {
 struct Body {
   const shape::ConvexPolyhedron* shape = nullptr;
   Pose pose;
+  /// The rotation matrix of `pose.orientation` (rotationOf's value), when the caller keeps one
+  /// per body and step for all of the body's pairs; not owned. Null: computed per query.
+  const Eigen::Matrix3d* rotation = nullptr;
 };
 
 /// Outcome of a query. Touching means |s_n| is within the touching tolerance: the status is
@@ -92,7 +95,10 @@ struct Tolerances {
 
 // --- world-frame support mapping of a posed shape (Jolt's TransformedConvexObject) -------
 
-inline Mat3 rotationOf(const Body& b) { return b.pose.orientation.normalized().toRotationMatrix(); }
+inline Mat3 rotationOf(const Quat& orientation) {
+  return orientation.normalized().toRotationMatrix();
+}
+inline Mat3 rotationOf(const Body& b) { return b.rotation ? *b.rotation : rotationOf(b.pose.orientation); }
 
 /// Index of the vertex of body b maximising d . x (d in the world frame), warm-started.
 inline int supportIndexWorld(const Body& b, const Mat3& rotation, const Vec3& d, int hint = 0) {
