@@ -223,6 +223,7 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
     const int i0 = ilist[ii];
     const int* jlist = list->firstneigh[i0];
     const int jnum = list->numneigh[i0];
+    if (jnum > 0) beginPairsOf(i0);
     for (int jj = 0; jj < jnum; ++jj, ++entry) {
       const int j0 = jlist[jj] & NEIGHMASK;
       // The records live with the atoms, not in neighbour order: ask for those of a pair a

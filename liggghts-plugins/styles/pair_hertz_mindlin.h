@@ -57,6 +57,9 @@ class PairHertzMindlin : public Pair {
   /// Whether the law needs the contact's patch area (twisting_friction patch).
   bool wantsPatchArea() const { return options_.twisting != idem::contact::TwistingModel::Off; }
   virtual void initGeometry() {}
+  /// Called in compute() before the pairs of local atom i: a geometry layer may prepare what
+  /// all of i's pairs share.
+  virtual void beginPairsOf(int /*i*/) {}
   /// Contact of atoms a and b (a has the lower tag) whose bounding spheres overlap; false if
   /// the bodies do not touch. `geometryHistory` (geometryHistorySize() doubles, or nullptr).
   virtual bool contactOf(int a, int b, double* geometryHistory, idem::contact::Contact& contact);

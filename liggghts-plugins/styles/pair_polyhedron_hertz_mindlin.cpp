@@ -42,16 +42,17 @@ void PairPolyhedronHertzMindlin::initGeometry() {
 }
 
 void PairPolyhedronHertzMindlin::compute(int eflag, int vflag) {
-  const int nall = atom->nlocal + atom->nghost;
-  rotations_.resize(nall);
-  for (int i = 0; i < nall; ++i)
-    if (shapes_->isPolyhedron(i)) {
-      const double* q = shapes_->quaternion(i);
-      rotations_[i] = np::rotationOf(np::Quat(q[0], q[1], q[2], q[3]));
-    }
-  rotationsValid_ = true;
+  outerAtom_ = -1;
   PairHertzMindlin::compute(eflag, vflag);
-  rotationsValid_ = false;
+  outerAtom_ = -1;
+}
+
+void PairPolyhedronHertzMindlin::beginPairsOf(int i) {
+  outerAtom_ = -1;
+  if (!shapes_->isPolyhedron(i)) return;
+  const double* q = shapes_->quaternion(i);
+  outerRotation_ = np::rotationOf(np::Quat(q[0], q[1], q[2], q[3]));
+  outerAtom_ = i;
 }
 
 bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory,
@@ -68,7 +69,7 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
     const double* q = shapes_->quaternion(i);
     bi.pose.position = toVec3(x[i]);
     bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
-    if (rotationsValid_) bi.rotation = &rotations_[i];
+    if (i == outerAtom_) bi.rotation = &outerRotation_;
     return bi;
   };
   np::ContactResult result;

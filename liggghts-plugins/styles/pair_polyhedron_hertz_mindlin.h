@@ -5,8 +5,6 @@
 #ifndef LMP_PAIR_POLYHEDRON_HERTZ_MINDLIN_H
 #define LMP_PAIR_POLYHEDRON_HERTZ_MINDLIN_H
 
-#include <vector>
-
 #include "idem/narrowphase/narrowphase.h"
 #include "pair_hertz_mindlin.h"
 
@@ -37,10 +35,11 @@ class PairPolyhedronHertzMindlin : public PairHertzMindlin {
  private:
   idem::narrowphase::NarrowPhaseOptions narrowPhase_;
   FixPolyhedronShapes* shapes_ = nullptr;
-  /// Each polyhedron's rotation matrix (local and ghost atoms), evaluated once per compute()
-  /// for all of its pairs; valid only inside compute().
-  std::vector<idem::narrowphase::Mat3> rotations_;
-  bool rotationsValid_ = false;
+  void beginPairsOf(int i) override;
+  /// The rotation matrix of the neighbour loop's current atom, shared by all its pairs
+  /// (-1: none; only inside compute(), while its orientation is this step's).
+  int outerAtom_ = -1;
+  idem::narrowphase::Mat3 outerRotation_;
 };
 
 }  // namespace LAMMPS_NS
