@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "idem/narrowphase/contact_patch.h"
+
 namespace idem::narrowphase {
 
 namespace {
@@ -259,6 +261,7 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
     if (near > 0) c = sum / static_cast<double>(near);
   }
   out.area = area;
+  if (area > 0.0) capCentroid(inc, Rinc, reference, refNormal, normal, c);  // continuous (contact_patch.h)
   // Phase 4 (edge-face, face-face): to the mid-plane of the overlap, like the sphere contact point
   const double midHeight = normal.dot(middle);
   out.point = c + (midHeight - normal.dot(c)) * normal;

@@ -267,17 +267,20 @@ TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocks) {
     if (k > 0) worstJump = std::max(worstJump, (r.contactPoint - previous).norm());
     previous = r.contactPoint;
   }
-  // Analytic path: while the whole face is below the slab top (theta < s/L) the section is the
-  // face (point at x = 0); beyond, a strip of width w = s/theta at the low edge (x = L/2 - w/2).
-  // Its fastest motion is dx/dtheta = s/(2 theta^2) = L^2/(2 s) at theta = s/L: continuous,
-  // bounded by that slope times the step.
+  // Analytic path (the point is the depth-weighted centroid of the overlap, contact_patch.h):
+  // while the whole face is below the slab top (theta < s/L), x = L^2 theta / (12 d_c) with the
+  // depth d_c = s - L theta / 2 at the face's centre; beyond, the overlap is a wedge from depth s
+  // at the low edge to 0 a width w = s/theta inside, x = L/2 - w/3. Both branches meet with the
+  // same slope dx/dtheta = L^2/(3 s) at theta = s/L, the fastest motion: continuous, bounded by
+  // that slope times the step (below the L^2/(2 s) of the section's area centroid).
   const double dTheta = 0.02 / 400.0;
-  EXPECT_LT(worstJump, 1.05 * dTheta / (2.0 * s) + 1e-9);
-  // final: low edge at x = (cos t - sin t) / 2, depth s; the section runs from where the
-  // side face crosses the slab top (s tan t beyond the edge) to where the bottom face does
-  // (s / tan t before it)
+  EXPECT_LT(worstJump, 1.05 * dTheta / (3.0 * s) + 1e-9);
+  // final: low edge at x = (cos t - sin t) / 2, depth s; the overlap's section by the x-z plane
+  // is the triangle from where the side face crosses the slab top (s tan t beyond the edge)
+  // through the edge (depth s) to where the bottom face does (s / tan t before it): its
+  // centroid is the mean of the three
   const double t = 0.02, edge = 0.5 * (std::cos(t) - std::sin(t));
-  EXPECT_NEAR(previous.x(), edge + 0.5 * (s * std::tan(t) - s / std::tan(t)), 1e-9);
+  EXPECT_NEAR(previous.x(), edge + (s * std::tan(t) - s / std::tan(t)) / 3.0, 1e-9);
   EXPECT_NEAR(previous.y(), 0.0, 1e-12);
 }
 

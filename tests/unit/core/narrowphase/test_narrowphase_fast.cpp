@@ -135,16 +135,33 @@ TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquare) {
   EXPECT_EQ(r0.type, ContactType::FaceFace);
   EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
   EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
-  // tiny tilts: the point moves by O(angle), never jumps to a corner
+  // tiny tilts: the point moves continuously, never jumps to a corner. It is the centroid of
+  // the overlap weighted by the depth d(x) = d_c + g . (x - c), linear over the square (the
+  // resultant of a pressure proportional to the depth): c + J g / (A d_c), J the square's
+  // second moment of area, g the depth's gradient from the tilted face's normal.
   std::mt19937_64 rng(43);
   for (double angle : {1e-10, 1e-8, 1e-6, 1e-5}) {
     for (int trial = 0; trial < 20; ++trial) {
       const Vec3 axis = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), 0.0).normalized();
       const Quat tilt(Eigen::AngleAxisd(angle, axis));
-      const ContactResult r = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s), tilt), j);
+      const Vec3 centre(0.3, 0.2, 1.0 - s);
+      const ContactResult r = fast(placed(cube, centre, tilt), j);
       ASSERT_EQ(r.status, ContactStatus::Colliding);
       EXPECT_EQ(r.type, ContactType::FaceFace);
-      EXPECT_NEAR((r.contactPoint - expected).norm(), 0.0, 10.0 * angle + 1e-12) << angle;
+      // the tilted bottom face: its centre fc (moved sideways by the tilt about the cube's
+      // centre, and with it the square's inner edges), its normal nb
+      const Vec3 nb = tilt * Vec3(0, 0, -1), fc = centre + nb * 0.5;
+      const Eigen::Vector2d lo(fc.x() - 0.5, fc.y() - 0.5), size = Eigen::Vector2d::Constant(0.5) - lo;
+      const Eigen::Vector2d c = lo + 0.5 * size;
+      const double A = size.prod();
+      const Eigen::Vector2d J(size.x() * size.x() * A / 12.0, size.y() * size.y() * A / 12.0);
+      const Eigen::Vector2d g(nb.x() / nb.z(), nb.y() / nb.z());
+      const double dc = 0.5 - fc.z() + g.dot(c - Eigen::Vector2d(fc.x(), fc.y()));
+      const Eigen::Vector2d shift = J.cwiseProduct(g) / (A * dc);
+      const Vec3 weighted(c.x() + shift.x(), c.y() + shift.y(), expected.z());
+      EXPECT_NEAR((r.contactPoint - weighted).head<2>().norm(), 0.0, 1e-3 * shift.norm() + 1e-12)
+          << angle;
+      EXPECT_NEAR(r.contactPoint.z() - expected.z(), 0.0, 10.0 * angle + 1e-12) << angle;
     }
   }
 }
