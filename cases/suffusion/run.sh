@@ -170,7 +170,7 @@ EOF
         (cd "$d/dem" && "${launch[@]}" "$exe" -in in.liggghts -var FROM $s -var TO $s \
            -log "$d/dem/log.stage$s" > "$d/dem/screen.stage$s" 2>&1) \
           || { tail -20 "$d/dem/screen.stage$s"; echo "suffusion: stage $s failed for $shape (log: $d/dem/screen.stage$s)" >&2; exit 1; }
-        grep "^STAGE$s" "$d/dem/screen.stage$s" | sed "s/^STAGE$s $shape:/STAGE$s $name:/"
+        grep -E "^(STAGE$s|WARNING: suffusion stage $s)" "$d/dem/screen.stage$s" | sed "s/^STAGE$s $shape:/STAGE$s $name:/"
       done
     fi
   else
@@ -178,7 +178,7 @@ EOF
   fi
   bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "${ckpt[@]}" "$d" > "$d/idem-run.txt" 2>&1 \
     || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
-  [[ "$split" == 1 ]] || grep -a "^STAGE[12]" "$d/dem/log.liggghts"
+  [[ "$split" == 1 ]] || grep -a -E "^(STAGE[12]|WARNING: suffusion stage [12])" "$d/dem/log.liggghts"
   # cell centres and volumes for the analysis of the fluid solution (Figs. 21-23)
   (cd "$d/cfd" && postProcess -func writeCellCentres -time 0 > log.cellFields 2>&1 &&
      postProcess -func writeCellVolumes -time 0 >> log.cellFields 2>&1) \

@@ -223,6 +223,8 @@ def side_by_side(outdir, adir, shapes, info, zones, series, a):
     add("skeleton height [mm]", lambda s: "%.2f" % (1e3 * zones[s]["ztop"]), lambda s: "%.0f" % (1e3 * info[s]["paper"]["height_m"]))
     add("top plate force, end of stage 2 [N] (target %.2f)" % (1e5 * np.pi * 0.025 ** 2), lambda s: fmt(info[s]["fend"], "%.2f"))
     add("plate speed, end of stage 2 [mm/s]", lambda s: fmt(-1e3 * info[s]["vend"], "%.1f"))
+    add("stage 2 ended at rest (|v| < VREST, force within STOL)",
+        lambda s: {1: "yes", 0: "no (TCONS reached)"}.get(info[s]["rest"], "?"))
     add("servo extensions (stages 1-2) / box raises (stage 1)", lambda s: "%d / %d" % (facts[s]["ext"], facts[s]["box"]), where="md")
     add("servo extensions (stages 1-2)", lambda s: "%d" % facts[s]["ext"], where="csv")
     add("box raises (stage 1)", lambda s: "%d" % facts[s]["box"], where="csv")
@@ -376,7 +378,8 @@ def main():
         inside = (z <= ztop) & (z >= 0.0)
         masks = [z > ztop, (z <= ztop) & (z > zp), (z <= zp) & (z >= 0.0), z < 0.0]
         gradings[s] = grading(deq, masks)
-        info[s].update(fend=v.get("FEND", float("nan")), vend=v.get("VEND", float("nan")))
+        info[s].update(fend=v.get("FEND", float("nan")), vend=v.get("VEND", float("nan")),
+                       rest=int(v["REST"]) if "REST" in v else None)
         zones[s] = dict(counts=counts, inserted=inserted, ztop=ztop, zp=zp, porosity=porosity,
                         lost=int(ts["lost"][-1]), mean_z=float(np.mean(z[inside])) if inside.any() else float("nan"),
                         mean_d=float(np.mean(deq)) if len(deq) else float("nan"))
