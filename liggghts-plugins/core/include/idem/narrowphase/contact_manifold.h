@@ -28,11 +28,13 @@
 // its cross-section (the polygon where its edges cross that plane) is the face of the
 // penetrating part that lies on the reference plane; it is clipped against the side planes of
 // the reference face, which contain the contact normal (Sutherland & Hodgman, "Reentrant
-// polygon clipping", CACM 17(1) 1974: i.e. clipping in the contact plane). The contact point
-// is the area centroid of that clipped overlap polygon, moved along the normal to the
-// mid-plane of the overlap. For parallel faces this is the centroid of the overlap polygon of
-// the two faces; for an edge on a face, the middle of the clipped edge; it moves continuously
-// as the bodies tilt within the feature angle (no chatter between corners). Box2D / Bullet /
+// polygon clipping", CACM 17(1) 1974: i.e. clipping in the contact plane); its area is the
+// contact area. The contact point is the depth-weighted centroid of the overlap (the incident
+// body's cap beyond the reference plane inside the reference face's prism: capCentroid,
+// contact_patch.h), moved along the normal to the mid-plane of the overlap. For parallel faces
+// this is the centroid of the overlap polygon of the two faces; for an edge on a face, the
+// middle of the clipped edge; it moves continuously and in proportion to a tilt (a resting face
+// contact has a rotational stiffness and does not rock). Box2D / Bullet /
 // Jolt clip the incident FACE instead and keep several points; we keep one point (the law is
 // a single-point Hertz law) and cut the incident BODY, so that an edge sinking into a face
 // gives a section centred on it rather than biased towards one of its adjacent faces. A
