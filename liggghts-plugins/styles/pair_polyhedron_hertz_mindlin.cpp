@@ -20,6 +20,17 @@ using idem::contact::Vec3;
 namespace np = idem::narrowphase;
 
 int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
+  if (!strcmp(arg[iarg], "contact_point")) {
+    const char* value = iarg + 1 < narg ? arg[iarg + 1] : "";
+    if (!strcmp(value, "section"))
+      narrowPhase_.fast.facePoint = np::FacePoint::SectionCentroid;
+    else if (!strcmp(value, "depth_weighted"))
+      narrowPhase_.fast.facePoint = np::FacePoint::DepthWeighted;
+    else
+      error->all(FLERR, (std::string("pair polyhedron/hertz/mindlin: contact_point '") + value +
+                         "' is not accepted; use section or depth_weighted").c_str());
+    return 2;
+  }
   if (strcmp(arg[iarg], "detection")) return 0;
   if (iarg + 1 >= narg) error->all(FLERR, "pair polyhedron/hertz/mindlin: detection needs fast or exact");
   try {
@@ -33,7 +44,8 @@ int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
 
 const char* PairPolyhedronHertzMindlin::keywordList() const {
   static const std::string list =
-      std::string("detection fast|exact, ") + idem::liggghts::HertzMindlinOptions::keywordList();
+      std::string("detection fast|exact, contact_point section|depth_weighted, ") +
+      idem::liggghts::HertzMindlinOptions::keywordList();
   return list.c_str();
 }
 

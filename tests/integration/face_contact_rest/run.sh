@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A grain resting on another grain's face on a slope below the friction angle stays at rest
 # (pair polyhedron/hertz/mindlin, FAST narrow phase; docs/pair_polyhedron_hertz_mindlin.md,
-# "Contact point"): the face contact's single force acts at the depth-weighted centroid of the
+# "Contact point"), with `contact_point depth_weighted`: the face contact's single force acts at the depth-weighted centroid of the
 # overlap (narrowphase/contact_patch.h, capCentroid), which moves continuously and in proportion
 # to the tilt, so the contact does not rock. A 20 x 10 x 5 mm box, aligned, on a frozen
 # 39 x 39 x 10 mm plate grain, tilted 2.92 deg (g_x = 0.5 m/s^2), mu = 0.2 (friction angle 11.3 deg).
@@ -24,14 +24,18 @@ run() {  # run NP OUT key=value...
   local np="$1" out="$2"; shift 2
   local launch=() vars=()
   [[ "$np" != 1 ]] && launch=(mpirun --allow-run-as-root --oversubscribe -np "$np")
-  for kv in "$@"; do vars+=(-var "${kv%%=*}" "${kv#*=}"); done
+  local point=depth_weighted
+  for kv in "$@"; do
+    if [[ "${kv%%=*}" == POINT ]]; then point="${kv#*=}"; else vars+=(-var "${kv%%=*}" "${kv#*=}"); fi
+  done
   "${launch[@]}" "$exe" -in "$spin/in.spin" -var dir "$spin" -var OUT "$out" -var FLOOR grain \
-      -var TWIST off -var W0 0 -var TEND 1.0 -var NPRINT 100 "${vars[@]}" -log none > "$out.out" 2>&1 \
+      -var TWIST off -var W0 0 -var TEND 1.0 -var NPRINT 100 -var POINT "$point" "${vars[@]}" -log none > "$out.out" 2>&1 \
     || { tail "$out.out"; echo "FAIL $out did not run"; exit 1; }
 }
 box=(SHAPE="box 2 1 0.5" ALIGN=aligned L=0.0124 MU=0.2 GX=0.5 Z0=0.00251)
 grain=(SHAPE="random corners 25 aspectratio 1.0 seed 5" ALIGN=aligned L=0.01 MU=0.3 GX=1.7035 Z0=0.0075)
 run 1 box "${box[@]}"
+run 1 box_section "${box[@]}" POINT=section
 run 2 box_np2 "${box[@]}"
 run 1 grain "${grain[@]}"
 /usr/bin/python3 - <<'PY'
@@ -53,6 +57,8 @@ def shift(d, t1=0.5, t2=1.0, span=0.05):
 s, v = shift(motion("box"))
 check(s < 1e-8, f"box (2.92 deg, mu 0.2) on the plate grain: moves {s:.2e} m from t = 0.5 to 1.0 s "
       f"(max |v_x| {v:.1e} m/s; at rest: < 1e-8 m)")
+s, v = shift(motion("box_section"))
+check(s > 1e-6, f"control, contact_point section: the same box rocks and slides {s:.2e} m (> 1e-6 m)")
 s, v = shift(motion("grain"))
 print(f"info 25-corner grain (10 deg, mu 0.3) on the plate grain: moves {s:.2e} m from t = 0.5 to "
       f"1.0 s (max |v_x| {v:.1e} m/s; measured, not checked)")

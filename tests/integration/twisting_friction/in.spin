@@ -26,7 +26,8 @@ fix shapes all polyhedron/shapes type 1 ${SHAPE} type 2 box 4 4 1 orientation ${
 variable dia equal ${L}*${idem_bounding_ratio_1}
 set           atom 1 diameter ${dia} density 2650 omegaz ${W0}
 include       ${dir}/floor_${FLOOR}.in
-pair_style    polyhedron/hertz/mindlin twisting_friction ${TWIST}
+variable      POINT index section
+pair_style    polyhedron/hertz/mindlin twisting_friction ${TWIST} contact_point ${POINT}
 pair_coeff    * *
 fix integr all nve/polyhedron
 variable gz equal -sqrt(9.81*9.81-${GX}*${GX})

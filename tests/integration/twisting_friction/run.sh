@@ -11,10 +11,9 @@
 # 2. A 25-corner grain dropped on a 10 degree slope of the plane (mu = 0.3, friction angle
 #    16.7 degrees): once settled (0.6 s) it stays at rest over the next 0.6 s (displacement and
 #    rotation), where without the keyword it creeps (the control); the same on 1 and 2 ranks.
-#    On the plate (grain-grain), measured and printed, not checked: a 20 x 10 x 5 mm box rests
-#    (3.5e-16 m; the box on a slope is checked by integration.face_contact_rest), the grain,
-#    resting on an edge, still creeps by ~1 um with or without the keyword (its contact type
-#    flips between edge-face and vertex-face; docs/pair_polyhedron_hertz_mindlin.md, Restrictions).
+#    On the plate (grain-grain) the same grain, and a 20 x 10 x 5 mm box, do NOT come to rest,
+#    with or without the keyword (the single-point face contact of the pair rocks: measured
+#    and printed, not checked; docs/pair_polyhedron_hertz_mindlin.md, Restrictions).
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"

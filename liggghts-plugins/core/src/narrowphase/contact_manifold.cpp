@@ -211,7 +211,7 @@ std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, cons
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
                                   const Tolerances& tolerances, int hintI, int hintJ,
-                                  bool hintsAreSupports) {
+                                  bool hintsAreSupports, FacePoint facePoint) {
   ManifoldPoint out;
   const FeatureInfo fi =
       supportingFeature(i, Ri, -normal, tolerances.featureAngle, hintI, hintsAreSupports);
@@ -265,7 +265,8 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
     if (near > 0) c = sum / static_cast<double>(near);
   }
   out.area = area;
-  if (area > 0.0) capCentroid(inc, Rinc, reference, refNormal, normal, c);  // continuous (contact_patch.h)
+  if (facePoint == FacePoint::DepthWeighted && area > 0.0)
+    capCentroid(inc, Rinc, reference, refNormal, normal, c);  // continuous (contact_patch.h)
   // Phase 4 (edge-face, face-face): to the mid-plane of the overlap, like the sphere contact point
   const double midHeight = normal.dot(middle);
   out.point = c + (midHeight - normal.dot(c)) * normal;

@@ -105,7 +105,7 @@ double supportDepth(const PosedPair& pair, const Vec3& n, int& hintI, int& hintJ
 }
 
 /// Last phase: contact point, features and type for touching / colliding pairs.
-void finishContact(const PosedPair& pair, const Tolerances& tol, int hintI, int hintJ,
+void finishContact(const PosedPair& pair, const FastOptions& options, int hintI, int hintJ,
                    bool hintsAreSupports, ContactResult& r) {
   if (r.status == ContactStatus::Separated) {
     r.contactPoint = 0.5 * (r.witnessI + r.witnessJ);
@@ -113,8 +113,8 @@ void finishContact(const PosedPair& pair, const Tolerances& tol, int hintI, int 
     return;
   }
   const ManifoldPoint m =
-      clippedContactPoint(pair.i, pair.Ri, pair.j, pair.Rj, r.normal, r.witnessI, r.witnessJ, tol,
-                          hintI, hintJ, hintsAreSupports);
+      clippedContactPoint(pair.i, pair.Ri, pair.j, pair.Rj, r.normal, r.witnessI, r.witnessJ,
+                          options.tolerances, hintI, hintJ, hintsAreSupports, options.facePoint);
   r.contactPoint = m.point;
   r.contactArea = m.area;
   r.featureI = m.featureI;
@@ -204,7 +204,7 @@ ContactResult fastContactLocal(const Body& i, const Body& j, SeparationCache& ca
       }
     }
   }
-  finishContact(pair, options.tolerances, hintI, hintJ, hintsAreSupports, r);
+  finishContact(pair, options, hintI, hintJ, hintsAreSupports, r);
   cache.direction = r.normal;
   cache.hintI = hintI, cache.hintJ = hintJ;
   cache.valid = std::isfinite(r.normal.squaredNorm());

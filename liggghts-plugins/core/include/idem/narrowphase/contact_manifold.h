@@ -29,12 +29,13 @@
 // penetrating part that lies on the reference plane; it is clipped against the side planes of
 // the reference face, which contain the contact normal (Sutherland & Hodgman, "Reentrant
 // polygon clipping", CACM 17(1) 1974: i.e. clipping in the contact plane); its area is the
-// contact area. The contact point is the depth-weighted centroid of the overlap (the incident
-// body's cap beyond the reference plane inside the reference face's prism: capCentroid,
+// contact area. The contact point is its area centroid (FacePoint::SectionCentroid, the
+// default) or the depth-weighted centroid of the overlap (FacePoint::DepthWeighted: the incident
+// body's cap beyond the reference plane inside the reference face's prism, capCentroid,
 // contact_patch.h), moved along the normal to the mid-plane of the overlap. For parallel faces
-// this is the centroid of the overlap polygon of the two faces; for an edge on a face, the
-// middle of the clipped edge; it moves continuously and in proportion to a tilt (a resting face
-// contact has a rotational stiffness and does not rock). Box2D / Bullet /
+// both are the centroid of the overlap polygon of the two faces; for an edge on a face, the
+// middle of the clipped edge; the depth-weighted one moves in proportion to a tilt (a resting
+// face contact has a rotational stiffness and does not rock). Box2D / Bullet /
 // Jolt clip the incident FACE instead and keep several points; we keep one point (the law is
 // a single-point Hertz law) and cut the incident BODY, so that an edge sinking into a face
 // gives a section centred on it rather than biased towards one of its adjacent faces. A
@@ -77,7 +78,8 @@ struct ManifoldPoint {
 ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, const Mat3& Rj,
                                   const Vec3& normal, const Vec3& witnessI, const Vec3& witnessJ,
                                   const Tolerances& tolerances, int hintI = 0, int hintJ = 0,
-                                  bool hintsAreSupports = false);
+                                  bool hintsAreSupports = false,
+                                  FacePoint facePoint = FacePoint::SectionCentroid);
 
 // --- planar polygon helpers (world frame, reusable by the walls) --------------------------
 

@@ -64,6 +64,8 @@ struct FastOptions {
   int maxEpaIterations = 128;
   /// Answer Separated from the cached direction when it still separates (see above).
   bool separatedEarlyOut = true;
+  /// The contact point of edge-face and face-face contacts (contact_manifold.h).
+  FacePoint facePoint = FacePoint::SectionCentroid;
 };
 
 /// FAST contact of body i and body j. Fills normal, overlap, witness points (the EPA / GJK

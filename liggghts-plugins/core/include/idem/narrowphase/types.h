@@ -82,6 +82,12 @@ struct ContactResult {
   bool colliding() const { return status == ContactStatus::Colliding; }
 };
 
+/// Where the single force of an edge-face or face-face contact acts (contact_manifold.h).
+enum class FacePoint {
+  SectionCentroid,  ///< the area centroid of the clipped section (the default)
+  DepthWeighted     ///< the depth-weighted centroid of the overlap (capCentroid, contact_patch.h)
+};
+
 /// Tolerances, all RELATIVE to the length scale of the pair (the smaller bounding radius).
 struct Tolerances {
   /// |s_n| below touching * scale is Touching. 1e-14 sits below the 1e-12 overlaps the
