@@ -1,10 +1,22 @@
-# The DEM <-> CFD exchange: a named POSIX shared-memory segment, its layout, handshake and
-# synchronisation. Framework-free: no LIGGGHTS, OpenFOAM or MPI header may be included here.
+# The DEM <-> CFD exchange: the transports (a named POSIX shared-memory segment; MPI messages
+# within one MPMD job), their layout, handshake and synchronisation. Framework-free: no LIGGGHTS
+# or OpenFOAM header may be included here.
 find_package(Threads REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+# The split MPI world of an MPMD coupled run (mpi_world.h). Shared: its interposed MPI calls
+# must come before libmpi in the programs that link it, and its state is one per process.
+add_library(idem_mpi_world SHARED mpi_world/mpi_world.cpp)
+target_include_directories(idem_mpi_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(idem_mpi_world PUBLIC MPI::MPI_CXX)
+target_compile_definitions(idem_mpi_world PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+target_compile_options(idem_mpi_world PRIVATE -Wall -Wextra)
+install(TARGETS idem_mpi_world LIBRARY DESTINATION lib)
+
 file(GLOB IDEM_EXCHANGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(idem_exchange STATIC ${IDEM_EXCHANGE_SOURCES})
 target_include_directories(idem_exchange PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(idem_exchange PUBLIC Threads::Threads rt)
+target_link_libraries(idem_exchange PUBLIC idem_mpi_world Threads::Threads rt)
 target_compile_options(idem_exchange PRIVATE -Wall -Wextra)
 
 # idem_exchange_bench (validation/perf-exchange): one exchange through the segment beside a

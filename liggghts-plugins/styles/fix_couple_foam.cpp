@@ -126,7 +126,7 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
     iarg += 2;
   }
   try {
-    transport_ = ex::makeTransport(transportName_);
+    transport_ = ex::makeTransport(ex::chosenTransport(transportName_));
   } catch (const ex::ExchangeError& e) {
     fail("'transport " + transportName_ + "': " + e.what());
   }

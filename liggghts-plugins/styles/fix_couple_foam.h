@@ -64,7 +64,7 @@ class FixCoupleFoam : public Fix {
   [[noreturn]] void stop(const std::string& why);
 
   std::string segment_;
-  std::string transportName_ = "shm";
+  std::string transportName_;  ///< the keyword; empty: idem-run's choice or shm
   std::unique_ptr<idem::exchange::Transport> transport_;
   int every_ = 1;
   bool implicit_ = false;

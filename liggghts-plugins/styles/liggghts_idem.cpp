@@ -19,6 +19,9 @@
 #include "signal_handling.h"
 #include "style_registry.h"
 #include "universe.h"
+#ifdef IDEM_MPI_WORLD
+#include "idem/exchange/mpi_world.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -67,7 +70,12 @@ int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
 
   MPI_Init(&argc, &argv);
+#ifdef IDEM_MPI_WORLD
+  // in an MPMD coupled job (transport mpi) LIGGGHTS gets the DEM program's ranks only
+  LAMMPS* lammps = new LAMMPS(argc, argv, idem::exchange::mpiworld::appComm());
+#else
   LAMMPS* lammps = new LAMMPS(argc, argv, MPI_COMM_WORLD);
+#endif
   printBanner(lammps);
   lammps->input->file();
   delete lammps;

@@ -21,10 +21,10 @@ Foam::idem::exchangeLink::exchangeLink(const dictionary& coeffs, const Time& run
     exchanges_(0),
     lastDemTime_(0)
 {
-    const word transport(coeffs.lookupOrDefault<word>("transport", "shm"));
+    const word transport(coeffs.lookupOrDefault<word>("transport", word::null));
     try
     {
-        transport_ = ex::makeTransport(transport);
+        transport_ = ex::makeTransport(ex::chosenTransport(transport));
     }
     catch (const ex::ExchangeError& e)
     {
@@ -95,10 +95,20 @@ ex::FieldSet Foam::idem::exchangeLink::awaitOffer(const ex::FieldSet& needed) co
 }
 
 
-void Foam::idem::exchangeLink::open(const ex::FieldSet& needed, const offerCheck& check)
+void Foam::idem::exchangeLink::open
+(
+    const ex::FieldSet& needed,
+    const offerCheck& check,
+    const boundBox& region
+)
 {
     const ex::FieldSet offered = awaitOffer(needed);
-    const ex::Participant who{ex::Side::Cfd, Pstream::myProcNo(), Pstream::nProcs()};
+    ex::Participant who{ex::Side::Cfd, Pstream::myProcNo(), Pstream::nProcs(), {}};
+    who.region = ex::Region
+    {
+        {region.min().x(), region.min().y(), region.min().z()},
+        {region.max().x(), region.max().y(), region.max().z()}
+    };
     const std::string problem = check(offered);
     if (!problem.empty())
     {

@@ -33,6 +33,7 @@ SourceFiles
 #include <optional>
 #include <string>
 
+#include "boundBox.H"
 #include "dictionary.H"
 #include "Time.H"
 
@@ -72,8 +73,15 @@ public:
     const std::string& address() const { return address_; }
     const char* transportKeyword() const { return transport_->keyword(); }
 
-    //- Attaches to the DEM side's offer if it holds 'needed' and passes 'check'
-    void open(const ::idem::exchange::FieldSet& needed, const offerCheck& check);
+    //- Attaches to the DEM side's offer if it holds 'needed' and passes 'check';
+    //  'region' bounds this processor's cells (a routing transport sends only the
+    //  particles inside it)
+    void open
+    (
+        const ::idem::exchange::FieldSet& needed,
+        const offerCheck& check,
+        const boundBox& region
+    );
 
     //- Attached and the DEM side not finished
     bool live() const { return channel_ && !finished_; }

@@ -132,7 +132,8 @@ Foam::idem::couplingModels::iDEM::iDEM
     link_.open
     (
         requiredFields(),
-        [this](const ex::FieldSet& offered) { return offerProblem(offered); }
+        [this](const ex::FieldSet& offered) { return offerProblem(offered); },
+        fields.mesh.bounds()
     );
 }
 

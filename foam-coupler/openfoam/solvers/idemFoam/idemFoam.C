@@ -40,6 +40,11 @@ Description
 #include "IFstream.H"
 
 #include <cstdlib>
+#include <cstring>
+
+// idem/exchange/mpi_world.h (not included: its namespace idem would be ambiguous beside
+// Foam::idem under `using namespace Foam`)
+extern "C" void idem_mpi_world_initialise_if_launched(int parallel);
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -63,6 +68,12 @@ void checkVoidfraction(const Foam::volScalarField& n)
 
 int main(int argc, char *argv[])
 {
+    // In an MPMD coupled job (transport mpi) MPI must start, and the world be split between
+    // the two programs, before anything else; with -parallel Pstream starts it.
+    bool parallel = false;
+    for (int i = 1; i < argc; ++i) parallel = parallel || std::strcmp(argv[i], "-parallel") == 0;
+    idem_mpi_world_initialise_if_launched(parallel);
+
     argList::addNote
     (
         "Transient solver of the locally averaged incompressible Navier-Stokes"

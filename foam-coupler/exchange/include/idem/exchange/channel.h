@@ -11,8 +11,8 @@
 //
 // A side is "done" with an exchange when all of its ranks called endWrite(). The peer's
 // failure, death, stall or rejection of the layout ends any wait with a PeerFailure.
-// The shared-memory segment (SharedMemoryChannel) is one transport; an MPI one-sided
-// transport implements the same interface, so the models never change. The models obtain a
+// The shared-memory segment (SharedMemoryChannel) and MPI messages between the two programs of
+// one MPMD job (MpiChannel) are the transports; the models never change. The models obtain a
 // channel from the Transport of their `transport` keyword (transport.h).
 #pragma once
 
@@ -52,11 +52,21 @@ struct StepStamp {
   double time = 0.0;
 };
 
+/// An axis-aligned box of space [m].
+struct Region {
+  Vec3 lo;
+  Vec3 hi;
+};
+
 /// Where one rank sits in a coupled run.
 struct Participant {
   Side side = Side::Dem;
   int rank = 0;   ///< rank of this process within its side (MPI rank of its world)
   int ranks = 1;  ///< number of ranks of its side
+  /// Where the particles this rank deals with lie (a CFD rank: the bounds of its part of the
+  /// mesh). A transport that routes particles (mpi) sends a rank only those inside it; none:
+  /// all of them. The shared-memory transport ignores it (every rank sees every particle).
+  std::optional<Region> region;
 };
 
 /// Timeouts of the handshake and of every wait.
@@ -131,7 +141,7 @@ struct RawArray {
 };
 
 /// The exchange as the coupling models see it. Implementations: SharedMemoryChannel, made
-/// by the "shm" Transport (transport.h).
+/// by the "shm" Transport, and MpiChannel, made by the "mpi" one (transport.h).
 class ExchangeChannel {
  public:
   virtual ~ExchangeChannel() = default;

@@ -1,8 +1,8 @@
 // The transport of a coupled run, chosen by a keyword (fix couple/foam `transport`, iDEMCoeffs
 // `transport`). The coupling models name the rendezvous, create, open, inspect and refuse a
 // peer's offer only through this interface and then talk to the ExchangeChannel it returns, so
-// a second transport (MPI beyond one machine) is one more Transport and keyword, not a change
-// to the models.
+// a transport is one more Transport and keyword, not a change to the models: "shm" (shared
+// memory, one machine) and "mpi" (messages within one MPMD job, any number of machines).
 //
 // The handshake, as the models use it:
 //   DEM rank 0   create(address, who, fields, capacity)   offers `fields`
@@ -53,11 +53,16 @@ class Transport {
                       const std::string& reason) const = 0;
 };
 
-/// The accepted transport keywords, separated by blanks ("shm").
+/// The accepted transport keywords, separated by blanks ("shm mpi").
 std::string transportKeywords();
 
+/// The transport keyword a side uses: `given` (the input's `transport`, empty if absent), else
+/// the launcher's choice in the environment variable IDEM_TRANSPORT (idem-run --transport),
+/// else "shm". Throws ExchangeError if both are given and differ.
+std::string chosenTransport(const std::string& given);
+
 /// The transport selected by `keyword`. Throws ExchangeError "unknown transport 'X'; accepted:
-/// shm" for any other value.
+/// shm mpi" for any other value.
 std::unique_ptr<Transport> makeTransport(const std::string& keyword);
 
 }  // namespace idem::exchange
