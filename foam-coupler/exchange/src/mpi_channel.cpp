@@ -645,6 +645,18 @@ void MpiChannel::sendParticles() {
     sentParticles_ += header.count;
     link_->send(c, detail::kTagStream, std::move(bytes));
   }
+  if (current_ == 1) reportRouting();
+}
+
+// One line per DEM rank at the first exchange: where its particles went (the one-to-one
+// pattern made visible in the log).
+void MpiChannel::reportRouting() const {
+  std::string line = "transport mpi: DEM rank " + std::to_string(who_.rank) + " sent its " +
+                     std::to_string(particleCount_) + " particles of exchange 1 to CFD ranks";
+  for (int c = 0; c < link_->peerRanks(); ++c)
+    line += " " + std::to_string(c) + ":" + std::to_string(routed_[c].size());
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
 }
 
 void MpiChannel::sendAnswers() {

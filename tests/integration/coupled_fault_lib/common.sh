@@ -125,3 +125,27 @@ expect_intact() {
         echo "$out" | sed 's/^/     /'; bad "output written so far is not intact"
     fi
 }
+
+# start_mpmd: both programs as one MPMD mpirun job (transport mpi), 1 + 1 ranks, each program's
+# output in its log, mpirun's own in $CASE/log.mpirun; in the background in its own process
+# group. Sets RUN_PID (mpirun), then DEM_PID and CFD_PID (the two programs) once they run.
+start_mpmd() {
+    (cd "$CASE" && IDEM_TRANSPORT=mpi exec setsid mpirun --allow-run-as-root --oversubscribe \
+        -np 1 -wdir "$CASE/dem" bash -c 'exec "$@" > log.liggghts 2>&1' dem \
+            "$LIGGGHTS_IDEM" -in in.liggghts -log none -var segment "$SEG" \
+        : -np 1 -wdir "$CASE/cfd" bash -c 'exec "$@" > log.idemFoam 2>&1' cfd "$IDEMFOAM" \
+        > "$CASE/log.mpirun" 2>&1 < /dev/null) &
+    RUN_PID=$!
+    DEM_PID=""; CFD_PID=""
+    local end=$(( $(date +%s) + START )) p exe
+    while [ "$(date +%s)" -le "$end" ] && { [ -z "$DEM_PID" ] || [ -z "$CFD_PID" ]; }; do
+        for p in $(pgrep -P "$RUN_PID"); do
+            exe="$(readlink "/proc/$p/exe" 2>/dev/null)"
+            [ "$exe" -ef "$LIGGGHTS_IDEM" ] && DEM_PID=$p
+            [ "$exe" -ef "$IDEMFOAM" ] && CFD_PID=$p
+        done
+        sleep 0.1
+    done
+    [ -n "$DEM_PID" ] && [ -n "$CFD_PID" ] || { echo "FAIL: the MPMD job did not start both programs"; kill_group "$RUN_PID"; exit 1; }
+    echo "MPMD job: mpirun pid $RUN_PID, DEM pid $DEM_PID (world rank 0), CFD pid $CFD_PID (world rank 1)"
+}

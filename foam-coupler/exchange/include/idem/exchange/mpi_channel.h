@@ -88,6 +88,7 @@ class MpiChannel final : public ExchangeChannel {
   void awaitAccepts();
   void sendParticles();
   void sendAnswers();
+  void reportRouting() const;
   std::string self() const;
   std::string where() const;
 
