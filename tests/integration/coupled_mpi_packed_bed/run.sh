@@ -24,7 +24,7 @@ for f in cfd/postProcessing/iDEM/coupling.csv cfd/0.15/p cfd/0.15/U cfd/0.15/voi
 done
 grep -h "^transport mpi: DEM rank" "${runs[1]}/dem/log.liggghts" | sed 's/^/     /'
 routed=$(grep -h "^transport mpi: DEM rank" "${runs[1]}/dem/log.liggghts" | awk '{
-    own = $7; for (i = 14; i <= NF; ++i) { split($i, a, ":"); if (a[2] < own) partial = 1 } }
+    own = $8; for (i = 16; i <= NF; ++i) { split($i, a, ":"); if (a[2] < own) partial = 1 } }
     END { print partial ? "yes" : "no" }')
 if [ "$routed" = yes ]; then echo "ok   one-to-one: a DEM rank sent a CFD rank only part of its particles"
 else echo "FAIL every CFD rank got every particle of every DEM rank (no routing)"; fails=$((fails + 1)); fi

@@ -133,7 +133,7 @@ Foam::idem::couplingModels::iDEM::iDEM
     (
         requiredFields(),
         [this](const ex::FieldSet& offered) { return offerProblem(offered); },
-        fields.mesh.bounds()
+        boundBox(fields.mesh.points(), false)   // this processor's (mesh.bounds() is global)
     );
 }
 
