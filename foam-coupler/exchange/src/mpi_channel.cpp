@@ -586,6 +586,7 @@ void MpiChannel::awaitAccepts() {
       link_->peers[from].pid = reply.pid;
       link_->heard(from);
       if (reply.kind == detail::kReject) {
+        link_->peers[from].failed = true;  // it stops: no answer to wait for from it
         link_->acknowledge(from);
         throw PeerFailure(self() + ": the CFD side rank " + std::to_string(from) + " (pid " +
                               std::to_string(reply.pid) + ") rejected the exchange " + address_ +

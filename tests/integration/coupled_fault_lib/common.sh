@@ -149,3 +149,11 @@ start_mpmd() {
     [ -n "$DEM_PID" ] && [ -n "$CFD_PID" ] || { echo "FAIL: the MPMD job did not start both programs"; kill_group "$RUN_PID"; exit 1; }
     echo "MPMD job: mpirun pid $RUN_PID, DEM pid $DEM_PID (world rank 0), CFD pid $CFD_PID (world rank 1)"
 }
+# expect_gone WHO PID LIMIT: the process must not exist LIMIT s from now (a survivor of an
+# MPMD job that mpirun only sent SIGTERM, which LIGGGHTS catches, ends by its own stall timeout)
+expect_gone() {
+    local end=$(( $(date +%s) + $3 ))
+    while kill -0 "$2" 2>/dev/null && [ "$(date +%s)" -le "$end" ]; do sleep 0.1; done
+    if kill -0 "$2" 2>/dev/null; then bad "the $1 process $2 still runs $3 s after the job ended"; kill -KILL "$2"
+    else ok "the $1 process is gone"; fi
+}

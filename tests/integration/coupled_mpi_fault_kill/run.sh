@@ -15,7 +15,7 @@ fi
 kill -KILL "$CFD_PID"
 echo "killed the CFD process (pid $CFD_PID) at CFD time $(cfd_time) s"
 expect_stop "MPMD job (mpirun)" "$RUN_PID" 15
-kill -0 "$DEM_PID" 2>/dev/null && { bad "the DEM process $DEM_PID still runs"; kill -KILL "$DEM_PID"; } || ok "the DEM process is gone"
+expect_gone DEM "$DEM_PID" $((STALL + 10))
 expect_message "$CASE/log.mpirun" "mpirun's message" "process rank 1 with PID ([0-9]+|$CFD_PID) .*signal 9"
 expect_intact both cfd
 finish_test "killing the CFD process of an MPMD job (transport mpi) ends the job with a clear message"

@@ -18,6 +18,6 @@ awk -v w="$WAITED" -v s="$STALL" 'BEGIN { exit !(w >= s - 0.5) }' \
     || bad "it gave up after ${WAITED} s, before the stall timeout $STALL s"
 expect_message "$CASE/dem/log.liggghts" "DEM message" \
     "CFD side rank 0 \\(pid $CFD_PID\\) stalled" "nothing heard for" "DEM step [0-9]+" "ERROR"
-kill -0 "$CFD_PID" 2>/dev/null && { bad "the stopped CFD process $CFD_PID is left"; kill -KILL "$CFD_PID"; } || ok "the stopped CFD process is gone"
+expect_gone CFD "$CFD_PID" 10
 expect_intact dem
 finish_test "a stalled CFD process of an MPMD job (transport mpi) stops the DEM side after the stall timeout"
