@@ -55,8 +55,8 @@ expect_failure bad_prescribed "voidfractionFrom and voidfractionTo must lie in (
 prepare bad_transport
 c="$SCRATCH/bad_transport"
 cp_dict "$c/constant/couplingProperties"
-echo "type iDEM; iDEMCoeffs { transport mpi; voidFractionModel { type centre; } dragModel { type HuilinGidaspow; } area sphere; }" >> "$c/constant/couplingProperties"
-expect_failure bad_transport "iDEM: 'transport mpi': unknown transport 'mpi'; accepted: shm"
+echo "type iDEM; iDEMCoeffs { transport rdma; voidFractionModel { type centre; } dragModel { type HuilinGidaspow; } area sphere; }" >> "$c/constant/couplingProperties"
+expect_failure bad_transport "iDEM: 'transport rdma': unknown transport 'rdma'; accepted: shm mpi"
 
 [ "$fail" = 0 ] || exit 1
 echo "PASS: bad inputs are refused with a clear message"

@@ -38,7 +38,7 @@ expect_error baddashpot in.baddashpot "fix wall/polyhedron: dashpot 'each' is no
 expect_error dashpotsphere in.dashpotsphere "fix wall/hertz/mindlin: unknown keyword 'dashpot'"
 expect_error badmaterial in.badmaterial "pair hertz/mindlin: atom types 1 and 1: poissonsRatio must lie in (-1, 0.5)"
 if grep -q "couple/foam" clear.out; then  # built with the coupler
-  expect_error badtransport in.badtransport "fix couple/foam: 'transport mpi': unknown transport 'mpi'; accepted: shm"
+  expect_error badtransport in.badtransport "fix couple/foam: 'transport rdma': unknown transport 'rdma'; accepted: shm mpi"
 fi
 
 echo "registration: $passed passed, $failed failed"
