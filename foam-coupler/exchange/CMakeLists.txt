@@ -27,4 +27,8 @@ if(MPI_CXX_FOUND)
   target_link_libraries(idem_exchange_bench PRIVATE idem_exchange MPI::MPI_CXX)
   target_compile_definitions(idem_exchange_bench PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
   target_compile_options(idem_exchange_bench PRIVATE -Wall -Wextra)
+  # idem_exchange_bench_mpmd: shm, mpi and an all-reduce on A DEM + B CFD ranks of one MPMD job
+  add_executable(idem_exchange_bench_mpmd bench/exchange_bench_mpmd.cpp)
+  target_link_libraries(idem_exchange_bench_mpmd PRIVATE idem_mpi_world idem_exchange)
+  target_compile_options(idem_exchange_bench_mpmd PRIVATE -Wall -Wextra)
 endif()

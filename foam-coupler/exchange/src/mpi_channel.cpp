@@ -47,7 +47,10 @@ struct Reply {
   char reason[kReasonChars] = {};
 };
 
+}  // namespace
+
 enum : std::uint32_t { kData = 1, kFinished = 2, kFailed = 3 };
+// (outside the unnamed namespace: MpiChannel::pack names it)
 struct Header {
   std::uint32_t kind = kData;
   std::uint32_t exchange = 0;
@@ -59,6 +62,8 @@ struct Header {
   std::int32_t pid = 0;
   std::uint32_t reasonBytes = 0;
 };
+
+namespace {
 
 using Bytes = std::vector<unsigned char>;
 
@@ -74,13 +79,15 @@ inline void cpuRelax() {
 #endif
 }
 
-// Polls fast first, then sleeps longer and longer (up to the poll interval, at most 1 ms: the
-// latency a hand-over may gain).
+// Polls fast first, then sleeps longer and longer, up to the poll interval but at most 200 us:
+// nothing wakes a sleeping rank when a message arrives, so the sleep is the latency a hand-over
+// may gain (and a rendezvous of a large message needs both sides to poll several times).
+constexpr std::int64_t kLongestSleepNs = 200000;
 class Pause {
  public:
   explicit Pause(const ChannelOptions& o)
       : spinEnd_(monotonicNs() + o.spin.count() * 1000),
-        longest_(std::min<std::int64_t>(o.pollInterval.count() * kNsPerMs, kNsPerMs)) {}
+        longest_(std::min<std::int64_t>(o.pollInterval.count() * kNsPerMs, kLongestSleepNs)) {}
   void operator()() {
     if (monotonicNs() < spinEnd_) {
       for (int i = 0; i < 64; ++i) cpuRelax();
@@ -93,10 +100,13 @@ class Pause {
  private:
   std::int64_t spinEnd_;
   std::int64_t longest_;
-  std::int64_t sleep_ = 20000;
+  std::int64_t sleep_ = 5000;
 };
 
-std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = nullptr) {
+// A message of `tag` from `source` if one has arrived. The receive itself is polled too, and
+// given up after `limitNs` (a sender stopped in the middle of a large message).
+std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = nullptr,
+                                std::int64_t limitNs = 60000 * kNsPerMs) {
   int flag = 0;
   MPI_Message message;
   MPI_Status status;
@@ -105,7 +115,17 @@ std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = 
   int bytes = 0;
   MPI_Get_count(&status, MPI_BYTE, &bytes);
   Bytes data(static_cast<std::size_t>(bytes));
-  MPI_Mrecv(data.data(), bytes, MPI_BYTE, &message, MPI_STATUS_IGNORE);
+  MPI_Request request;
+  MPI_Imrecv(data.data(), bytes, MPI_BYTE, &message, &request);
+  const std::int64_t end = monotonicNs() + limitNs;
+  for (int done = 0; !done;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (!done && monotonicNs() > end) {
+      throw ExchangeError("a message of " + std::to_string(bytes) + " bytes from rank " +
+                          std::to_string(status.MPI_SOURCE) + " of the peer side was cut short: " +
+                          "no progress for " + seconds(limitNs));
+    }
+  }
   if (from != nullptr) *from = status.MPI_SOURCE;
   return data;
 }
@@ -168,6 +188,7 @@ struct MpiLink {
   std::int64_t lastBeatNs = 0;
   std::vector<Bytes> sendBuffers;
   std::vector<MPI_Request> sendRequests;
+  std::vector<int> sendDestinations;
 
   int peerRanks() const { return static_cast<int>(peers.size()); }
   std::string peerName(int r) const {
@@ -178,6 +199,7 @@ struct MpiLink {
 
   void send(int dest, int tag, Bytes bytes) {
     sendBuffers.push_back(std::move(bytes));
+    sendDestinations.push_back(dest);
     sendRequests.emplace_back();
     MPI_Isend(sendBuffers.back().data(), static_cast<int>(sendBuffers.back().size()), MPI_BYTE,
               dest, tag, comm, &sendRequests.back());
@@ -191,7 +213,32 @@ struct MpiLink {
     if (!done) return false;
     sendRequests.clear();
     sendBuffers.clear();
+    sendDestinations.clear();
     return true;
+  }
+
+  /// Waits until the peer has taken everything sent (a large message moves only while both
+  /// sides call MPI: the receiver is waiting for it, so this is short). Throws PeerFailure if a
+  /// receiving rank is silent for the stall timeout.
+  void completeSends(const ChannelOptions& options,
+                     const std::function<std::string(const char*)>& context) {
+    Pause pause(options);
+    while (!sendsDone()) {
+      sendBeats();
+      drainBeats();
+      const std::int64_t now = monotonicNs();
+      for (std::size_t k = 0; k < sendRequests.size(); ++k) {
+        const int r = sendDestinations[k];
+        int done = 0;
+        if (sendRequests[k] != MPI_REQUEST_NULL) MPI_Test(&sendRequests[k], &done, MPI_STATUS_IGNORE);
+        if (sendRequests[k] == MPI_REQUEST_NULL || now - peers[r].heardNs <= stallNs) continue;
+        throw PeerFailure(context("stalled") + ": " + peerName(r) + " took nothing for " +
+                              seconds(now - peers[r].heardNs) + " (stall timeout " +
+                              seconds(stallNs) + ")",
+                          PeerFailure::Kind::Stalled, peerOf(side), peers[r].pid);
+      }
+      pause();
+    }
   }
 
   void drainBeats() {
@@ -255,7 +302,7 @@ struct MpiLink {
       bool progress = false;
       for (int r = 0; r < peerRanks(); ++r) {
         if (got[r]) continue;
-        auto message = tryReceive(comm, r, kTagStream);
+        auto message = tryReceive(comm, r, kTagStream, nullptr, stallNs);
         if (!message) continue;
         heard(r);
         const auto header = readStruct<Header>(*message);
@@ -265,6 +312,7 @@ struct MpiLink {
         --left;
         progress = true;
       }
+      sendsDone();  // our own large sends progress only while we call MPI
       if (left == 0 || progress) continue;
       sendBeats();
       drainBeats();
@@ -568,6 +616,10 @@ void MpiChannel::endWrite(std::int64_t writtenParticles) {
   } else {
     sendAnswers();
   }
+  link_->completeSends(options_, [this](const char*) {
+    return self() + " while sending " + (who_.side == Side::Dem ? "the particles" : "the fluid forces") +
+           " of " + where();
+  });
   ++completed_;
   beat();
 }
@@ -624,27 +676,14 @@ void MpiChannel::sendParticles() {
   }
   sentParticles_ = 0;
   for (int c = 0; c < link_->peerRanks(); ++c) {
-    const auto& tags = routed_[c];
     Header header;
     header.exchange = current_;
     header.step = ownStamp_.step;
     header.time = ownStamp_.time;
-    header.count = static_cast<std::int64_t>(tags.size());
     header.written = particleCount_;
     header.maxTag = capacity_;
-    header.pid = link_->pid;
-    Bytes bytes;
-    detail::append(bytes, &header, 1);
-    detail::append(bytes, tags.data(), tags.size());
-    for (int i = 1; i < kFieldCount; ++i) {
-      const Field field = static_cast<Field>(i);
-      if (!fields_.contains(field) || traits(field).direction != Direction::DemToCfd) continue;
-      const std::size_t size = traits(field).elementBytes;
-      const unsigned char* base = arrays_[i].data();
-      for (AtomTag t : tags) bytes.insert(bytes.end(), base + (t - 1) * size, base + t * size);
-    }
-    sentParticles_ += header.count;
-    link_->send(c, detail::kTagStream, std::move(bytes));
+    sentParticles_ += static_cast<std::int64_t>(routed_[c].size());
+    link_->send(c, detail::kTagStream, pack(header, routed_[c], Direction::DemToCfd));
   }
   if (current_ == 1) reportRouting();
 }
@@ -671,21 +710,39 @@ void MpiChannel::sendAnswers() {
     header.exchange = current_;
     header.step = ownStamp_.step;
     header.time = ownStamp_.time;
-    header.count = static_cast<std::int64_t>(answered.size());
-    header.pid = link_->pid;
-    Bytes bytes;
-    detail::append(bytes, &header, 1);
-    detail::append(bytes, answered.data(), answered.size());
-    for (int i = 1; i < kFieldCount; ++i) {
-      const Field field = static_cast<Field>(i);
-      if (!fields_.contains(field) || traits(field).direction != Direction::CfdToDem) continue;
-      const std::size_t size = traits(field).elementBytes;
-      const unsigned char* base = arrays_[i].data();
-      for (AtomTag t : answered) bytes.insert(bytes.end(), base + (t - 1) * size, base + t * size);
-    }
-    sentParticles_ += header.count;
-    link_->send(r, detail::kTagStream, std::move(bytes));
+    sentParticles_ += static_cast<std::int64_t>(answered.size());
+    link_->send(r, detail::kTagStream, pack(header, answered, Direction::CfdToDem));
   }
+}
+
+// One message: `header` (count and pid filled in here), the tags, then for each field of the
+// set that travels in `direction` its values of those tags.
+Bytes MpiChannel::pack(Header header, const std::vector<AtomTag>& tags, Direction direction) const {
+  header.count = static_cast<std::int64_t>(tags.size());
+  header.pid = link_->pid;
+  std::size_t bytesPerTag = sizeof(AtomTag);
+  for (int i = 1; i < kFieldCount; ++i) {
+    const Field field = static_cast<Field>(i);
+    if (fields_.contains(field) && traits(field).direction == direction)
+      bytesPerTag += traits(field).elementBytes;
+  }
+  Bytes bytes(sizeof(Header) + tags.size() * bytesPerTag);
+  unsigned char* out = bytes.data();
+  std::memcpy(out, &header, sizeof header);
+  out += sizeof header;
+  if (!tags.empty()) std::memcpy(out, tags.data(), tags.size() * sizeof(AtomTag));
+  out += tags.size() * sizeof(AtomTag);
+  for (int i = 1; i < kFieldCount; ++i) {
+    const Field field = static_cast<Field>(i);
+    if (!fields_.contains(field) || traits(field).direction != direction) continue;
+    const std::size_t size = traits(field).elementBytes;
+    const unsigned char* base = arrays_[i].data();
+    for (AtomTag t : tags) {
+      std::memcpy(out, base + (t - 1) * size, size);
+      out += size;
+    }
+  }
+  return bytes;
 }
 
 // Unpacks `count` tags and the fields of `direction` from `message` into the arrays.

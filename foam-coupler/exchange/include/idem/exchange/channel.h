@@ -60,6 +60,10 @@ struct Region {
 
 /// Where one rank sits in a coupled run.
 struct Participant {
+  Participant() = default;
+  Participant(Side s, int r, int n, std::optional<Region> where = std::nullopt)
+      : side(s), rank(r), ranks(n), region(where) {}
+
   Side side = Side::Dem;
   int rank = 0;   ///< rank of this process within its side (MPI rank of its world)
   int ranks = 1;  ///< number of ranks of its side

@@ -40,6 +40,7 @@ namespace idem::exchange {
 
 namespace detail {
 struct MpiLink;
+struct Header;
 }
 
 class MpiChannel final : public ExchangeChannel {
@@ -89,6 +90,8 @@ class MpiChannel final : public ExchangeChannel {
   void sendParticles();
   void sendAnswers();
   void reportRouting() const;
+  std::vector<unsigned char> pack(detail::Header header, const std::vector<AtomTag>& tags,
+                                  Direction direction) const;
   std::string self() const;
   std::string where() const;
 
