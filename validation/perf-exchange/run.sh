@@ -40,10 +40,13 @@ mpirun --allow-run-as-root --oversubscribe -np 2 "$BENCH" --csv "$OUT/exchange_c
 echo "=== 2. transport mpi beside shm and an all-reduce of global arrays (one MPMD job)"
 echo "dem_ranks,cfd_ranks,particles,shm_median_s,shm_min_s,mpi_median_s,mpi_min_s,allreduce_median_s,allreduce_min_s" > "$OUT/exchange_mpi.csv"
 : > "$OUT/exchange_mpi.txt"
+# one job per size: the arrays span every tag up to the largest, as in a coupled run of that size
 for np in 1 2; do
-    mpirun --allow-run-as-root --oversubscribe -np "$np" "$BENCH_MPMD" --csv "$OUT/exchange_mpi.$np.csv" \
-        1 432 1000 10000 100000 1000000 : -np "$np" "$BENCH_MPMD" | grep -v '^transport mpi:' | tee -a "$OUT/exchange_mpi.txt"
-    tail -n +2 "$OUT/exchange_mpi.$np.csv" >> "$OUT/exchange_mpi.csv"; rm -f "$OUT/exchange_mpi.$np.csv"
+    for n in 1 432 1000 10000 100000 1000000; do
+        mpirun --allow-run-as-root --oversubscribe -np "$np" "$BENCH_MPMD" --csv "$OUT/exchange_mpi.one.csv" \
+            "$n" : -np "$np" "$BENCH_MPMD" | grep -v '^transport mpi:' | { [ "$np$n" = 11 ] && cat || tail -n +2; } | tee -a "$OUT/exchange_mpi.txt"
+        tail -n +2 "$OUT/exchange_mpi.one.csv" >> "$OUT/exchange_mpi.csv"; rm -f "$OUT/exchange_mpi.one.csv"
+    done
 done
 
 echo "=== 3. share of a coupled run spent in exchange"

@@ -21,6 +21,7 @@ constexpr int kTagHandshake = 21;  // offer (DEM rank 0 -> CFD), accept or rejec
 constexpr int kTagStream = 22;     // per exchange: particles, answers, finished, failed
 constexpr int kTagBeat = 23;       // heartbeat
 constexpr int kTagAck = 24;        // "got your failure / rejection"
+constexpr int kTagPull = 25;       // "I am receiving your large message: keep it moving"
 constexpr std::uint32_t kMagic = 0x694d5049;  // "iMPI"
 constexpr std::uint32_t kProtocolVersion = 1;
 constexpr std::int64_t kNsPerMs = 1000000;
@@ -103,6 +104,10 @@ class Pause {
   std::int64_t sleep_ = 5000;
 };
 
+// Above this a message goes in pieces that move only while the sender calls MPI too (Open MPI's
+// eager limits are 4-64 KiB): the receiver tells the sender (kTagPull) to poll without sleeping.
+constexpr int kPullBytes = 16384;
+
 // A message of `tag` from `source` if one has arrived. The receive itself is polled too, and
 // given up after `limitNs` (a sender stopped in the middle of a large message).
 std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = nullptr,
@@ -114,6 +119,12 @@ std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = 
   if (!flag) return std::nullopt;
   int bytes = 0;
   MPI_Get_count(&status, MPI_BYTE, &bytes);
+  if (bytes > kPullBytes) {
+    static const int pull = 1;
+    MPI_Request notice;
+    MPI_Isend(&pull, 1, MPI_INT, status.MPI_SOURCE, kTagPull, comm, &notice);
+    MPI_Request_free(&notice);
+  }
   Bytes data(static_cast<std::size_t>(bytes));
   MPI_Request request;
   MPI_Imrecv(data.data(), bytes, MPI_BYTE, &message, &request);
@@ -189,6 +200,9 @@ struct MpiLink {
   std::vector<Bytes> sendBuffers;
   std::vector<MPI_Request> sendRequests;
   std::vector<int> sendDestinations;
+  std::vector<std::int64_t> pullsExpected;  ///< per peer rank: large messages sent to it
+  std::vector<std::int64_t> pullsReceived;  ///< per peer rank: its pull notices
+  std::vector<std::int64_t> batchPulls;     ///< per peer rank: large messages still in flight
 
   int peerRanks() const { return static_cast<int>(peers.size()); }
   std::string peerName(int r) const {
@@ -198,6 +212,12 @@ struct MpiLink {
   void heard(int r) { peers[r].heardNs = monotonicNs(); }
 
   void send(int dest, int tag, Bytes bytes) {
+    if (tag == kTagStream && bytes.size() > static_cast<std::size_t>(kPullBytes)) {
+      pullsExpected.resize(peers.size(), 0);
+      batchPulls.resize(peers.size(), 0);
+      ++pullsExpected[dest];
+      ++batchPulls[dest];
+    }
     sendBuffers.push_back(std::move(bytes));
     sendDestinations.push_back(dest);
     sendRequests.emplace_back();
@@ -214,6 +234,7 @@ struct MpiLink {
     sendRequests.clear();
     sendBuffers.clear();
     sendDestinations.clear();
+    batchPulls.assign(batchPulls.size(), 0);
     return true;
   }
 
@@ -223,9 +244,23 @@ struct MpiLink {
   void completeSends(const ChannelOptions& options,
                      const std::function<std::string(const char*)>& context) {
     Pause pause(options);
+    pullsExpected.resize(peers.size(), 0);
+    pullsReceived.resize(peers.size(), 0);
+    batchPulls.resize(peers.size(), 0);
+    // notices of messages sent before this batch are stale (MPI keeps one sender's order)
+    std::vector<std::int64_t> stale(peers.size());
+    for (std::size_t r = 0; r < peers.size(); ++r) stale[r] = pullsExpected[r] - batchPulls[r];
+    bool pulled = false;  // a receiver is taking a large message: poll without sleeping
     while (!sendsDone()) {
-      sendBeats();
-      drainBeats();
+      int from = 0;
+      while (tryReceive(comm, MPI_ANY_SOURCE, kTagPull, &from)) {
+        heard(from);
+        pulled = pulled || ++pullsReceived[from] > stale[from];
+      }
+      if (!pulled) {
+        sendBeats();
+        drainBeats();
+      }
       const std::int64_t now = monotonicNs();
       for (std::size_t k = 0; k < sendRequests.size(); ++k) {
         const int r = sendDestinations[k];
@@ -237,7 +272,7 @@ struct MpiLink {
                               seconds(stallNs) + ")",
                           PeerFailure::Kind::Stalled, peerOf(side), peers[r].pid);
       }
-      pause();
+      if (pulled) cpuRelax(); else pause();
     }
   }
 
@@ -391,6 +426,17 @@ void checkRanks(const Participant& who) {
     throw ExchangeError(std::string(sideName(who.side)) + " rank " + std::to_string(who.rank) +
                         " of " + std::to_string(who.ranks) + ": this program has " +
                         std::to_string(size) + " MPI ranks in the coupled job");
+  }
+}
+
+// Calls fn(array index, bytes per particle) for every field of `fields` but the presence stamp
+// that travels in `direction`, in the order of the arrays (the order of a message).
+template <class Fn>
+void forEachField(FieldSet fields, Direction direction, Fn fn) {
+  for (int i = 1; i < kFieldCount; ++i) {
+    const Field field = static_cast<Field>(i);
+    if (fields.contains(field) && traits(field).direction == direction)
+      fn(i, static_cast<std::size_t>(traits(field).elementBytes));
   }
 }
 
@@ -721,27 +767,20 @@ Bytes MpiChannel::pack(Header header, const std::vector<AtomTag>& tags, Directio
   header.count = static_cast<std::int64_t>(tags.size());
   header.pid = link_->pid;
   std::size_t bytesPerTag = sizeof(AtomTag);
-  for (int i = 1; i < kFieldCount; ++i) {
-    const Field field = static_cast<Field>(i);
-    if (fields_.contains(field) && traits(field).direction == direction)
-      bytesPerTag += traits(field).elementBytes;
-  }
+  forEachField(fields_, direction, [&](int, std::size_t size) { bytesPerTag += size; });
   Bytes bytes(sizeof(Header) + tags.size() * bytesPerTag);
   unsigned char* out = bytes.data();
   std::memcpy(out, &header, sizeof header);
   out += sizeof header;
   if (!tags.empty()) std::memcpy(out, tags.data(), tags.size() * sizeof(AtomTag));
   out += tags.size() * sizeof(AtomTag);
-  for (int i = 1; i < kFieldCount; ++i) {
-    const Field field = static_cast<Field>(i);
-    if (!fields_.contains(field) || traits(field).direction != direction) continue;
-    const std::size_t size = traits(field).elementBytes;
+  forEachField(fields_, direction, [&](int i, std::size_t size) {
     const unsigned char* base = arrays_[i].data();
     for (AtomTag t : tags) {
       std::memcpy(out, base + (t - 1) * size, size);
       out += size;
     }
-  }
+  });
   return bytes;
 }
 
@@ -756,16 +795,13 @@ std::vector<AtomTag> unpack(const Bytes& message, const Header& header, FieldSet
   at += tags.size() * sizeof(AtomTag);
   if (stamps != nullptr)
     for (AtomTag t : tags) stamps[t - 1] = stamp;
-  for (int i = 1; i < kFieldCount; ++i) {
-    const Field field = static_cast<Field>(i);
-    if (!fields.contains(field) || traits(field).direction != direction) continue;
-    const std::size_t size = traits(field).elementBytes;
+  forEachField(fields, direction, [&](int i, std::size_t size) {
     unsigned char* base = arrays[i].data();
     for (AtomTag t : tags) {
       std::memcpy(base + (t - 1) * size, message.data() + at, size);
       at += size;
     }
-  }
+  });
   return tags;
 }
 }  // namespace
@@ -779,13 +815,10 @@ std::optional<StepStamp> MpiChannel::awaitPeer() {
   };
   if (dem) {
     // a tag nobody answers gets zero (outside the mesh), as with shared memory
-    for (int i = 1; i < kFieldCount; ++i) {
-      const Field field = static_cast<Field>(i);
-      if (!fields_.contains(field) || traits(field).direction != Direction::CfdToDem) continue;
-      const std::size_t size = traits(field).elementBytes;
+    forEachField(fields_, Direction::CfdToDem, [&](int i, std::size_t size) {
       for (const auto& tags : routed_)
         for (AtomTag t : tags) std::memset(arrays_[i].data() + (t - 1) * size, 0, size);
-    }
+    });
   }
   std::vector<Bytes> messages = link_->receiveFromAll(options_, context);
   bool finished = false;

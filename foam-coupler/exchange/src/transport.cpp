@@ -9,8 +9,25 @@ namespace idem::exchange {
 
 namespace {
 
+// create/open of a transport whose channel type has static create() and open().
+template <class Channel>
+class TransportOf : public Transport {
+ public:
+  std::unique_ptr<ExchangeChannel> create(const std::string& address, Participant who,
+                                          FieldSet fields, AtomTag capacity,
+                                          const ChannelOptions& options) const override {
+    return Channel::create(address, who, fields, capacity, options);
+  }
+
+  std::unique_ptr<ExchangeChannel> open(const std::string& address, Participant who,
+                                        FieldSet fields,
+                                        const ChannelOptions& options) const override {
+    return Channel::open(address, who, fields, options);
+  }
+};
+
 // One machine: a named POSIX shared-memory segment (shared_memory_channel.h).
-class SharedMemoryTransport final : public Transport {
+class SharedMemoryTransport final : public TransportOf<SharedMemoryChannel> {
  public:
   const char* keyword() const override { return "shm"; }
 
@@ -28,18 +45,6 @@ class SharedMemoryTransport final : public Transport {
     return ok ? std::string() : "'" + address + "' is not " + addressForm();
   }
 
-  std::unique_ptr<ExchangeChannel> create(const std::string& address, Participant who,
-                                          FieldSet fields, AtomTag capacity,
-                                          const ChannelOptions& options) const override {
-    return SharedMemoryChannel::create(address, who, fields, capacity, options);
-  }
-
-  std::unique_ptr<ExchangeChannel> open(const std::string& address, Participant who,
-                                        FieldSet fields,
-                                        const ChannelOptions& options) const override {
-    return SharedMemoryChannel::open(address, who, fields, options);
-  }
-
   std::optional<FieldSet> offeredFields(const std::string& address) const override {
     return exchange::offeredFields(address);
   }
@@ -52,7 +57,7 @@ class SharedMemoryTransport final : public Transport {
 
 // Any number of machines: MPI messages between the two programs of one MPMD job
 // (mpi_channel.h). The address only names the run: both sides must give the same one.
-class MpiTransport final : public Transport {
+class MpiTransport final : public TransportOf<MpiChannel> {
  public:
   const char* keyword() const override { return "mpi"; }
 
@@ -68,18 +73,6 @@ class MpiTransport final : public Transport {
     const bool ok = !address.empty() && address.size() <= 255 &&
                     address.find_first_of(" \t\n") == std::string::npos;
     return ok ? std::string() : "'" + address + "' is not " + addressForm();
-  }
-
-  std::unique_ptr<ExchangeChannel> create(const std::string& address, Participant who,
-                                          FieldSet fields, AtomTag capacity,
-                                          const ChannelOptions& options) const override {
-    return MpiChannel::create(address, who, fields, capacity, options);
-  }
-
-  std::unique_ptr<ExchangeChannel> open(const std::string& address, Participant who,
-                                        FieldSet fields,
-                                        const ChannelOptions& options) const override {
-    return MpiChannel::open(address, who, fields, options);
   }
 
   std::optional<FieldSet> offeredFields(const std::string& address) const override {
