@@ -128,7 +128,8 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
   try {
     transport_ = ex::makeTransport(ex::chosenTransport(transportName_));
   } catch (const ex::ExchangeError& e) {
-    fail("'transport " + transportName_ + "': " + e.what());
+    fail(transportName_.empty() ? std::string("transport (IDEM_TRANSPORT): ") + e.what()
+                                : "'transport " + transportName_ + "': " + e.what());
   }
   if (segment_.empty())
     fail("keyword 'segment NAME' is required (the CFD side's segment, e.g. "

@@ -108,15 +108,17 @@ class Pause {
 // eager limits are 4-64 KiB): the receiver tells the sender (kTagPull) to poll without sleeping.
 constexpr int kPullBytes = 16384;
 
-// A message of `tag` from `source` if one has arrived. The receive itself is polled too, and
-// given up after `limitNs` (a sender stopped in the middle of a large message).
-std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = nullptr,
-                                std::int64_t limitNs = 60000 * kNsPerMs) {
+// A message of `tag` from `source` into `into` (resized; its pages are reused from one exchange
+// to the next: first touches of a fresh 100 MB buffer cost about a second here), if one has
+// arrived. The receive itself is polled too, and given up after `limitNs` (a sender stopped in
+// the middle of a large message).
+bool receiveInto(MPI_Comm comm, int source, int tag, Bytes& into, int* from = nullptr,
+                 std::int64_t limitNs = 60000 * kNsPerMs) {
   int flag = 0;
   MPI_Message message;
   MPI_Status status;
   MPI_Improbe(source, tag, comm, &flag, &message, &status);
-  if (!flag) return std::nullopt;
+  if (!flag) return false;
   int bytes = 0;
   MPI_Get_count(&status, MPI_BYTE, &bytes);
   if (bytes > kPullBytes) {
@@ -125,9 +127,9 @@ std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = 
     MPI_Isend(&pull, 1, MPI_INT, status.MPI_SOURCE, kTagPull, comm, &notice);
     MPI_Request_free(&notice);
   }
-  Bytes data(static_cast<std::size_t>(bytes));
+  into.resize(static_cast<std::size_t>(bytes));
   MPI_Request request;
-  MPI_Imrecv(data.data(), bytes, MPI_BYTE, &message, &request);
+  MPI_Imrecv(into.data(), bytes, MPI_BYTE, &message, &request);
   const std::int64_t end = monotonicNs() + limitNs;
   for (int done = 0; !done;) {
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
@@ -138,6 +140,12 @@ std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = 
     }
   }
   if (from != nullptr) *from = status.MPI_SOURCE;
+  return true;
+}
+
+std::optional<Bytes> tryReceive(MPI_Comm comm, int source, int tag, int* from = nullptr) {
+  Bytes data;
+  if (!receiveInto(comm, source, tag, data, from)) return std::nullopt;
   return data;
 }
 
@@ -197,7 +205,9 @@ struct MpiLink {
   std::int64_t beatEveryNs = 0;
   std::int64_t stallNs = 0;
   std::int64_t lastBeatNs = 0;
-  std::vector<Bytes> sendBuffers;
+  std::vector<Bytes> sendBuffers;  ///< control messages in flight
+  std::vector<Bytes> outBuffers;   ///< per peer rank: this exchange's stream message to it
+  std::vector<Bytes> inBuffers;    ///< per peer rank: its latest stream message
   std::vector<MPI_Request> sendRequests;
   std::vector<int> sendDestinations;
   std::vector<std::int64_t> pullsExpected;  ///< per peer rank: large messages sent to it
@@ -211,13 +221,22 @@ struct MpiLink {
   }
   void heard(int r) { peers[r].heardNs = monotonicNs(); }
 
-  void send(int dest, int tag, Bytes bytes) {
-    if (tag == kTagStream && bytes.size() > static_cast<std::size_t>(kPullBytes)) {
+  /// Sends outBuffers[dest] (kept: it must not change until sendsDone()).
+  void sendStream(int dest) {
+    const Bytes& bytes = outBuffers[dest];
+    if (bytes.size() > static_cast<std::size_t>(kPullBytes)) {
       pullsExpected.resize(peers.size(), 0);
       batchPulls.resize(peers.size(), 0);
       ++pullsExpected[dest];
       ++batchPulls[dest];
     }
+    sendDestinations.push_back(dest);
+    sendRequests.emplace_back();
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, kTagStream, comm,
+              &sendRequests.back());
+  }
+
+  void send(int dest, int tag, Bytes bytes) {
     sendBuffers.push_back(std::move(bytes));
     sendDestinations.push_back(dest);
     sendRequests.emplace_back();
@@ -326,24 +345,23 @@ struct MpiLink {
                       PeerFailure::Kind::Failed, peerOf(side), peers[r].pid);
   }
 
-  /// One stream message from every peer rank (in rank order). `context` names this rank, what
+  /// One stream message from every peer rank, into inBuffers. `context` names this rank, what
   /// it waits for and where. Throws PeerFailure on a failed or stalled peer rank.
-  std::vector<Bytes> receiveFromAll(const ChannelOptions& options,
-                                    const std::function<std::string(const char*)>& context) {
-    std::vector<std::optional<Bytes>> got(peers.size());
+  void receiveFromAll(const ChannelOptions& options,
+                      const std::function<std::string(const char*)>& context) {
+    inBuffers.resize(peers.size());
+    std::vector<bool> got(peers.size(), false);
     int left = peerRanks();
     Pause pause(options);
     while (left > 0) {
       bool progress = false;
       for (int r = 0; r < peerRanks(); ++r) {
-        if (got[r]) continue;
-        auto message = tryReceive(comm, r, kTagStream, nullptr, stallNs);
-        if (!message) continue;
+        if (got[r] || !receiveInto(comm, r, kTagStream, inBuffers[r], nullptr, stallNs)) continue;
         heard(r);
-        const auto header = readStruct<Header>(*message);
+        const auto header = readStruct<Header>(inBuffers[r]);
         if (header.pid != 0) peers[r].pid = header.pid;
-        if (header.kind == kFailed) peerFailed(r, *message, header, context("failed"));
-        got[r] = std::move(message);
+        if (header.kind == kFailed) peerFailed(r, inBuffers[r], header, context("failed"));
+        got[r] = true;
         --left;
         progress = true;
       }
@@ -361,9 +379,6 @@ struct MpiLink {
       }
       pause();
     }
-    std::vector<Bytes> all;
-    for (auto& message : got) all.push_back(std::move(*message));
-    return all;
   }
 
   /// At MPI_Finalize: takes in what the peer still sends until every peer rank finished (or
@@ -513,6 +528,8 @@ MpiChannel::MpiChannel(std::string address, Participant who, FieldSet fields,
   arrays_.resize(kFieldCount);
   routed_.resize(peerRanks);
   peerRegions_.resize(peerRanks);
+  link_->outBuffers.resize(peerRanks);
+  link_->inBuffers.resize(peerRanks);
   mpiworld::setCoupling(mpiworld::Coupling::Open);
   std::shared_ptr<MpiLink> link = link_;
   mpiworld::setBeforeFinalize([link, options] {
@@ -729,7 +746,8 @@ void MpiChannel::sendParticles() {
     header.written = particleCount_;
     header.maxTag = capacity_;
     sentParticles_ += static_cast<std::int64_t>(routed_[c].size());
-    link_->send(c, detail::kTagStream, pack(header, routed_[c], Direction::DemToCfd));
+    pack(header, routed_[c], Direction::DemToCfd, link_->outBuffers[c]);
+    link_->sendStream(c);
   }
   if (current_ == 1) reportRouting();
 }
@@ -757,18 +775,20 @@ void MpiChannel::sendAnswers() {
     header.step = ownStamp_.step;
     header.time = ownStamp_.time;
     sentParticles_ += static_cast<std::int64_t>(answered.size());
-    link_->send(r, detail::kTagStream, pack(header, answered, Direction::CfdToDem));
+    pack(header, answered, Direction::CfdToDem, link_->outBuffers[r]);
+    link_->sendStream(r);
   }
 }
 
 // One message: `header` (count and pid filled in here), the tags, then for each field of the
 // set that travels in `direction` its values of those tags.
-Bytes MpiChannel::pack(Header header, const std::vector<AtomTag>& tags, Direction direction) const {
+void MpiChannel::pack(Header header, const std::vector<AtomTag>& tags, Direction direction,
+                      Bytes& bytes) const {
   header.count = static_cast<std::int64_t>(tags.size());
   header.pid = link_->pid;
   std::size_t bytesPerTag = sizeof(AtomTag);
   forEachField(fields_, direction, [&](int, std::size_t size) { bytesPerTag += size; });
-  Bytes bytes(sizeof(Header) + tags.size() * bytesPerTag);
+  bytes.resize(sizeof(Header) + tags.size() * bytesPerTag);
   unsigned char* out = bytes.data();
   std::memcpy(out, &header, sizeof header);
   out += sizeof header;
@@ -781,7 +801,6 @@ Bytes MpiChannel::pack(Header header, const std::vector<AtomTag>& tags, Directio
       out += size;
     }
   });
-  return bytes;
 }
 
 // Unpacks `count` tags and the fields of `direction` from `message` into the arrays.
@@ -820,7 +839,8 @@ std::optional<StepStamp> MpiChannel::awaitPeer() {
         for (AtomTag t : tags) std::memset(arrays_[i].data() + (t - 1) * size, 0, size);
     });
   }
-  std::vector<Bytes> messages = link_->receiveFromAll(options_, context);
+  link_->receiveFromAll(options_, context);
+  const std::vector<Bytes>& messages = link_->inBuffers;
   bool finished = false;
   std::optional<StepStamp> stamp;
   std::int64_t written = 0;

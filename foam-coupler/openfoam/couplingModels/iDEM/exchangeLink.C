@@ -29,8 +29,13 @@ Foam::idem::exchangeLink::exchangeLink(const dictionary& coeffs, const Time& run
     catch (const ex::ExchangeError& e)
     {
         FatalIOErrorInFunction(coeffs)
-            << "iDEM: 'transport " << transport << "': " << e.what()
-            << exit(FatalIOError);
+            << "iDEM: "
+            << (
+                   transport.empty()
+                 ? std::string("transport (IDEM_TRANSPORT)")
+                 : "'transport " + std::string(transport) + "'"
+               ).c_str()
+            << ": " << e.what() << exit(FatalIOError);
     }
     if (!(stallTimeout_ > 0) || !(attachTimeout_ > 0))
     {

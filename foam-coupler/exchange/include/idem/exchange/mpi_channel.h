@@ -90,8 +90,8 @@ class MpiChannel final : public ExchangeChannel {
   void sendParticles();
   void sendAnswers();
   void reportRouting() const;
-  std::vector<unsigned char> pack(detail::Header header, const std::vector<AtomTag>& tags,
-                                  Direction direction) const;
+  void pack(detail::Header header, const std::vector<AtomTag>& tags, Direction direction,
+            std::vector<unsigned char>& into) const;
   std::string self() const;
   std::string where() const;
 
