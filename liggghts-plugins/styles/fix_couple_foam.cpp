@@ -36,6 +36,7 @@ constexpr int kPerAtomColumns = 7;  // fluid force (3), fluid velocity (3), K (1
 // per atom in restart files: the output columns and the atom's total force (3) and torque (3)
 // of the step written (what the integrator's first half step after a resume uses)
 constexpr int kRestartColumns = kPerAtomColumns + 6;
+constexpr int kAnswerColumns = 2 + kPerAtomColumns;  // exchange, tag, force (3), u_f (3), K
 // first step, latest exchange, coupled, every, and the DEM clock (Update's atime, atimestep),
 // which LIGGGHTS 3.8's restart files do not keep
 constexpr int kGlobalRestartValues = 6;
@@ -148,6 +149,8 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
   restart_global = 1;
   restart_peratom = 1;
   atom->add_callback(1);
+  atom->add_callback(0);  // answer_ moves with the atoms
+  grow_arrays(atom->nmax);
   nevery = 1;
 
   vector_flag = 1;
@@ -168,7 +171,9 @@ FixCoupleFoam::~FixCoupleFoam() {
     channel_.reset();
   }
   atom->delete_callback(id, 1);
+  atom->delete_callback(id, 0);
   memory->destroy(perAtom_);
+  memory->destroy(answer_);
 }
 
 int FixCoupleFoam::setmask() {
@@ -360,6 +365,7 @@ void FixCoupleFoam::exchange() {
     int answered = cfd ? 1 : 0, everywhere = 0;
     MPI_Allreduce(&answered, &everywhere, 1, MPI_INT, MPI_MIN, world);
     waitSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart).count();
+    if (everywhere) storeAnswers();
     if (!everywhere) {
       coupled_ = false;
       if (comm->me == 0)
@@ -373,6 +379,53 @@ void FixCoupleFoam::exchange() {
     stop(std::string(e.what()) + at);
   }
   lastExchange_ = step;
+}
+
+// This rank's atoms' answers of the exchange just completed, into the rows that move with them.
+void FixCoupleFoam::storeAnswers() {
+  const ex::Presence presence = channel_->presence();
+  const auto force = channel_->array<ex::Field::FluidForce>();
+  ex::ParticleArray<ex::Vec3> uf;
+  ex::ParticleArray<double> K;
+  if (implicit_) {
+    K = channel_->array<ex::Field::ExchangeCoefficient>();
+    uf = channel_->array<ex::Field::FluidVelocity>();
+  }
+  answerExchange_ = presence.exchange();
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double* a = answer_[i];
+    const ex::AtomTag t = atom->tag[i];
+    if (!(atom->mask[i] & groupbit) || !presence.contains(t)) {
+      a[0] = -1.0;
+      continue;
+    }
+    const ex::Vec3 u = implicit_ ? uf[t] : ex::Vec3{};
+    const double row[kAnswerColumns] = {answerExchange_, static_cast<double>(t), force[t].x,
+                                        force[t].y, force[t].z, u.x, u.y, u.z,
+                                        implicit_ ? K[t] : 0.0};
+    std::copy_n(row, kAnswerColumns, a);
+  }
+}
+
+void FixCoupleFoam::grow_arrays(int nmax) {
+  const int before = answerRows_;
+  memory->grow(answer_, nmax, kAnswerColumns, "couple/foam:answer");
+  answerRows_ = nmax;
+  for (int i = before; i < nmax; ++i) answer_[i][0] = -1.0;  // no answer
+}
+
+void FixCoupleFoam::copy_arrays(int i, int j, int) {
+  std::copy_n(answer_[i], kAnswerColumns, answer_[j]);
+}
+
+int FixCoupleFoam::pack_exchange(int i, double* buf) {
+  std::copy_n(answer_[i], kAnswerColumns, buf);
+  return kAnswerColumns;
+}
+
+int FixCoupleFoam::unpack_exchange(int nlocal, double* buf) {
+  std::copy_n(buf, kAnswerColumns, answer_[nlocal]);
+  return kAnswerColumns;
 }
 
 void FixCoupleFoam::applyForces() {
@@ -389,31 +442,20 @@ void FixCoupleFoam::applyForces() {
   const double* const* v = atom->v;
 
   const bool live = coupled_ && channel_;
-  ex::Presence presence;
-  ex::ParticleArray<ex::Vec3> force, uf;
-  ex::ParticleArray<double> K;
-  if (live) {
-    presence = channel_->presence();
-    force = channel_->array<ex::Field::FluidForce>();
-    if (implicit_) {
-      K = channel_->array<ex::Field::ExchangeCoefficient>();
-      uf = channel_->array<ex::Field::FluidVelocity>();
-    }
-  }
   for (int i = 0; i < nlocal; ++i) {
     double* out = perAtom_[i];
     for (int k = 0; k < kPerAtomColumns; ++k) out[k] = 0.0;
-    if (!live || !(mask[i] & groupbit) || !presence.contains(tag[i])) continue;
-    const ex::AtomTag t = tag[i];
-    double F[3] = {force[t].x, force[t].y, force[t].z};
+    const double* a = answer_[i];
+    if (!live || !(mask[i] & groupbit) || a[0] != answerExchange_ || a[1] != tag[i]) continue;
+    double F[3] = {a[2], a[3], a[4]};
     if (implicit_) {
       // implicit drag re-evaluated with this step's particle velocity: F_D = K (u_f - v_p)
-      const double u[3] = {uf[t].x, uf[t].y, uf[t].z};
-      for (int k = 0; k < 3; ++k) F[k] += K[t] * (u[k] - v[i][k]);
+      const double u[3] = {a[5], a[6], a[7]};
+      for (int k = 0; k < 3; ++k) F[k] += a[8] * (u[k] - v[i][k]);
       out[3] = u[0];
       out[4] = u[1];
       out[5] = u[2];
-      out[6] = K[t];
+      out[6] = a[8];
     }
     for (int k = 0; k < 3; ++k) {
       f[i][k] += F[k];
@@ -439,7 +481,8 @@ double FixCoupleFoam::compute_vector(int n) {
 }
 
 double FixCoupleFoam::memory_usage() {
-  return static_cast<double>(nmax_) * kPerAtomColumns * sizeof(double);
+  return (static_cast<double>(nmax_) * kPerAtomColumns +
+          static_cast<double>(answerRows_) * kAnswerColumns) * sizeof(double);
 }
 
 // ---- checkpoints and restart files (docs/idem-run.md, "Checkpoints") --------------------------

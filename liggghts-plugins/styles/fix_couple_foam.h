@@ -48,6 +48,10 @@ class FixCoupleFoam : public Fix {
   // stands in the exchange sequence; per atom, the fluid force columns of the step written
   void write_restart(FILE*) override;
   void restart(char*) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double*) override;
+  int unpack_exchange(int, double*) override;
   int pack_restart(int, double*) override;
   void unpack_restart(int, int) override;
   int size_restart(int) override;
@@ -55,6 +59,7 @@ class FixCoupleFoam : public Fix {
 
  private:
   void exchange();
+  void storeAnswers();
   void applyForces();
   void applyRestoredForces();
   bool forceFixAfterThis() const;
@@ -82,6 +87,12 @@ class FixCoupleFoam : public Fix {
 
   int nmax_ = 0;
   double** perAtom_ = nullptr;  // fluid force (3), u_f (3), K (1) of the latest step
+  // The CFD side's answer of the latest exchange, per atom, carried when the atom moves to
+  // another rank (a transport that sends each rank only its own atoms' answers, mpi, has no
+  // answer there for an atom that arrives): exchange number, tag, fluidForce (3), u_f (3), K.
+  double** answer_ = nullptr;
+  int answerRows_ = 0;
+  double answerExchange_ = 0;  // the exchange whose answers the rows hold
   double localForce_[3] = {0.0, 0.0, 0.0};
   double globalForce_[3] = {0.0, 0.0, 0.0};
   bigint reducedStep_ = -1;

@@ -731,8 +731,10 @@ void MpiChannel::sendParticles() {
   const auto pos = fields_.contains(Field::Position) ? array<Field::Position>()
                                                      : ParticleArray<Vec3>();
   for (auto& tags : routed_) tags.clear();
+  written_.clear();
   for (AtomTag t = 1; t <= capacity_; ++t) {
     if (!presence.contains(t)) continue;
+    written_.push_back(t);
     for (int c = 0; c < link_->peerRanks(); ++c) {
       if (!peerRegions_[c] || pos.empty() || inside(*peerRegions_[c], pos[t])) routed_[c].push_back(t);
     }
@@ -833,10 +835,10 @@ std::optional<StepStamp> MpiChannel::awaitPeer() {
            " of " + where();
   };
   if (dem) {
-    // a tag nobody answers gets zero (outside the mesh), as with shared memory
+    // a tag nobody answers (outside the mesh, or outside every CFD rank's region) gets zero,
+    // as with shared memory
     forEachField(fields_, Direction::CfdToDem, [&](int i, std::size_t size) {
-      for (const auto& tags : routed_)
-        for (AtomTag t : tags) std::memset(arrays_[i].data() + (t - 1) * size, 0, size);
+      for (AtomTag t : written_) std::memset(arrays_[i].data() + (t - 1) * size, 0, size);
     });
   }
   link_->receiveFromAll(options_, context);
@@ -858,7 +860,8 @@ std::optional<StepStamp> MpiChannel::awaitPeer() {
     }
     if (!stamp) stamp = StepStamp{header.step, header.time};
     if (dem) {
-      unpack(messages[r], header, fields_, Direction::CfdToDem, arrays_, nullptr, 0);
+      const auto tags = unpack(messages[r], header, fields_, Direction::CfdToDem, arrays_, nullptr, 0);
+      noteDoubleAnswers(r, tags);
     } else {
       growTo(header.maxTag);
       written += header.written;
@@ -873,6 +876,24 @@ std::optional<StepStamp> MpiChannel::awaitPeer() {
     particleCount_ = written;
   }
   return stamp;
+}
+
+// A tag answered by two CFD ranks: both found its centre in one of their cells (a centre on a
+// processor boundary). The later rank's answer stands; with shm the same case is a race between
+// the two ranks' writes. Said once per run, with the first such tag.
+void MpiChannel::noteDoubleAnswers(int cfdRank, const std::vector<AtomTag>& tags) {
+  if (answeredIn_.size() < static_cast<std::size_t>(capacity_)) answeredIn_.resize(capacity_, 0);
+  for (AtomTag t : tags) {
+    std::uint32_t& stamp = answeredIn_[t - 1];
+    if (stamp == current_ && !doubleAnswerNoted_) {
+      doubleAnswerNoted_ = true;
+      std::printf("transport mpi: DEM rank %d: particle %lld was answered by two CFD ranks at %s "
+                  "(its centre lies in cells of both); CFD rank %d's answer is used (said once)\n",
+                  who_.rank, static_cast<long long>(t), where().c_str(), cfdRank);
+      std::fflush(stdout);
+    }
+    stamp = current_;
+  }
 }
 
 void MpiChannel::finish() {

@@ -24,6 +24,7 @@ Foam::label Foam::idem::particlePlacement::place
     const auto deq = channel.array<ex::Field::EquivalentDiameter>();
     const label capacity = channel.capacity();
     if (label(cellHint_.size()) < capacity) cellHint_.resize(capacity, -1);
+    if (label(searched_.size()) < capacity) searched_.resize(capacity, -1);
     if (label(placed_.size()) < capacity) placed_.resize(capacity);
     nextPlacedShares_.clear();
 
@@ -37,6 +38,9 @@ Foam::label Foam::idem::particlePlacement::place
         if (!presence.contains(tag)) continue;
         const point x(pos[tag].x, pos[tag].y, pos[tag].z);
         label& hint = cellHint_[tag - 1];
+        label& searched = searched_[tag - 1];
+        if (searched >= 0 && searched != exchange - 1) hint = -1;
+        searched = exchange;
         lastPlacement& last = placed_[tag - 1];
         const bool still =
             hint >= 0 && last.exchange == exchange - 1 && last.count > 0

@@ -51,6 +51,12 @@ class particlePlacement
 
         //- The cell that held it at the last exchange (-1: none)
         std::vector<label> cellHint_;
+        //- Per tag: the exchange of the latest search on this processor (-1: none in
+        //  this run). A transport that routes particles (mpi) shows a processor only
+        //  those near it: a tag that missed an exchange here had left, and searches
+        //  afresh, as with shm, where every processor searches every tag every time
+        //  (and finds none of its cells for a particle elsewhere).
+        std::vector<label> searched_;
 
         //- The exchange that last placed it, its centre and diameter then, and
         //  where its shares lie in placedShares_

@@ -90,6 +90,7 @@ class MpiChannel final : public ExchangeChannel {
   void sendParticles();
   void sendAnswers();
   void reportRouting() const;
+  void noteDoubleAnswers(int cfdRank, const std::vector<AtomTag>& tags);
   void pack(detail::Header header, const std::vector<AtomTag>& tags, Direction direction,
             std::vector<unsigned char>& into) const;
   std::string self() const;
@@ -112,6 +113,9 @@ class MpiChannel final : public ExchangeChannel {
   bool accepted_ = false;
   std::vector<std::optional<Region>> peerRegions_;   ///< DEM side: each CFD rank's region
   std::vector<std::vector<AtomTag>> routed_;         ///< per peer rank: the tags of this exchange
+  std::vector<AtomTag> written_;                     ///< DEM side: the tags this rank wrote
+  std::vector<std::uint32_t> answeredIn_;            ///< DEM side, per tag: the exchange of its answer
+  bool doubleAnswerNoted_ = false;
 };
 
 /// CFD side: the fields of the DEM side's offer once it has arrived (nullopt before).
