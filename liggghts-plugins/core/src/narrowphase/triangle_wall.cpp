@@ -95,13 +95,15 @@ bool segmentInside(const Body& particle, const Mat3& R, Vec3& p, Vec3& q) {
 
 /// Whether x (in the triangle's plane) lies on the triangle, up to rounding of its size.
 bool footOnTriangle(const WallTriangle& t, const Vec3& x) {
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 e = t.node[(k + 1) % 3] - t.node[k];
-    Vec3 inward = t.normal.cross(e);
-    if (inward.dot(t.node[(k + 2) % 3] - t.node[k]) < 0.0) inward = -inward;
-    if (inward.dot(x - t.node[k]) < -1e-9 * e.squaredNorm()) return false;
-  }
+  for (int k = 0; k < 3; ++k)
+    if (t.edgeInward[k].dot(x - t.node[k]) < t.edgeTolerance[k]) return false;
   return true;
+}
+
+/// The point of edge k (node k to node k+1) closest to x.
+Vec3 closestOnEdge(const WallTriangle& t, int k, const Vec3& x) {
+  const Vec3 p = t.node[k], e = t.node[(k + 1) % 3] - p;
+  return p + std::clamp(e.dot(x - p) / e.squaredNorm(), 0.0, 1.0) * e;
 }
 
 }  // namespace
@@ -139,6 +141,10 @@ void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& ne
     }
     t.sideNormal[k] = m;
     t.sidePoint[k] = p;
+    const Vec3 edge = t.node[(k + 1) % 3] - t.node[k];
+    t.edgeInward[k] = t.normal.cross(edge);
+    if (t.edgeInward[k].dot(t.node[(k + 2) % 3] - t.node[k]) < 0.0) t.edgeInward[k] *= -1.0;
+    t.edgeTolerance[k] = -1e-9 * edge.squaredNorm();
   }
 }
 
@@ -221,6 +227,13 @@ int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& 
     f.open.pop_back();
   }
   return added;
+}
+
+bool coplanar(const WallTriangle& a, const WallTriangle& b, double cosAngle, double distance) {
+  if (!(std::abs(a.normal.dot(b.normal)) > cosAngle)) return false;
+  for (const Vec3& p : b.node)
+    if (!(std::abs(a.normal.dot(p - a.node[0])) < distance)) return false;
+  return true;
 }
 
 SpringPart mergeSprings(const std::vector<SpringPart>& parts) {
@@ -313,14 +326,41 @@ std::optional<ContactResult> triangleFeatureContact(const Body& particle, const 
   return r;
 }
 
+double distanceToTriangle(const WallTriangle& t, const Vec3& x) {
+  const double height = t.normal.dot(x - t.node[0]);
+  if (footOnTriangle(t, x - height * t.normal)) return std::abs(height);
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) best = std::min(best, (x - closestOnEdge(t, k, x)).squaredNorm());
+  return std::sqrt(best);
+}
+
+bool sphereMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
+                   bool fixedRegions) {
+  const double reach = r + slack;
+  if (!(distanceToTriangle(t, c) < reach)) return false;
+  if (!fixedRegions) return true;
+  // the face acts only while the centre is in the region: unit side normals, so a centre that
+  // moves by at most slack changes each side height by at most slack
+  double inside = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) inside = std::min(inside, t.sideNormal[k].dot(c - t.sidePoint[k]));
+  if (inside > -slack) return true;
+  for (int k = 0; k < 3; ++k) {
+    if (t.cornerActive[k] && (c - t.node[k]).norm() < reach) return true;
+    if (t.edgeActive[k] && (c - closestOnEdge(t, k, c)).norm() < reach) return true;
+  }
+  return false;
+}
+
 std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const WallTriangle& t) {
-  const Vec3 n = normalTowards(t, c);
-  const double height = n.dot(c - t.node[0]);
-  if (!(height < r)) return std::nullopt;
-  const Vec3 foot = c - height * n;
+  const double signedHeight = t.normal.dot(c - t.node[0]);
+  if (!(std::abs(signedHeight) < r)) return std::nullopt;
   // the centre decides between triangles (the regions partition space exactly); the foot must
   // also lie on the triangle, up to rounding (not beyond a ridge: then an edge acts)
-  if (inRegion(t, c) && footOnTriangle(t, foot)) return PlaneWall{foot, n};
+  if (inRegion(t, c)) {
+    const Vec3 foot = c - signedHeight * t.normal;
+    if (footOnTriangle(t, foot))
+      return PlaneWall{foot, signedHeight >= 0.0 ? t.normal : Vec3(-t.normal)};
+  }
   const bool anyActive = t.edgeActive[0] || t.edgeActive[1] || t.edgeActive[2] ||
                          t.cornerActive[0] || t.cornerActive[1] || t.cornerActive[2];
   if (!anyActive) return std::nullopt;  // inside a flat or concave region: a neighbour's face

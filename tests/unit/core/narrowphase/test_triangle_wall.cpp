@@ -220,6 +220,64 @@ TEST(TriangleWall, SphereBesideAnActiveEdgeTouchesTheEdge) {
   EXPECT_FALSE(sphereTriangleFrame(c, 0.49, t).has_value());
 }
 
+TEST(TriangleWall, DistanceToTriangleIsToItsClosestPoint) {
+  // against the least distance to a fine sample of the triangle (never below it, within the
+  // sample's spacing)
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::array<Vec3, 3> node;
+    for (Vec3& v : node) v = Vec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+    const WallTriangle t = meshTriangle(node, {std::nullopt, std::nullopt, std::nullopt});
+    const Vec3 x(uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2));
+    const int n = 400;
+    double sampled = 1e300;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const Vec3 q = node[0] + (node[1] - node[0]) * i / n + (node[2] - node[0]) * j / n;
+        sampled = std::min(sampled, (x - q).norm());
+      }
+    const double d = distanceToTriangle(t, x);
+    EXPECT_LE(d, sampled + 1e-12);
+    EXPECT_GT(d, sampled - 8.0 / n);
+  }
+}
+
+TEST(TriangleWall, SphereMayMeetKeepsEveryTriangleASphereCanReach) {
+  // a flat mesh with active boundary edges and corners: a triangle that sphereMayMeet drops
+  // at a neighbour-list build gives no contact to the sphere moved by up to the slack; and the
+  // test drops triangles (the point of it)
+  std::mt19937_64 rng(23);
+  auto mesh = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
+  const auto onBoundary = [](const Vec3& a) {
+    return std::abs(std::abs(a.x()) - 3.0) < 1e-12 || std::abs(std::abs(a.y()) - 3.0) < 1e-12;
+  };
+  const auto alongBoundary = [&](const Vec3& a, const Vec3& b) {
+    return onBoundary(a) && onBoundary(b) && (std::abs(a.x() - b.x()) < 1e-12 || std::abs(a.y() - b.y()) < 1e-12);
+  };
+  for (WallTriangle& t : mesh)
+    for (int k = 0; k < 3; ++k) {
+      t.edgeActive[k] = alongBoundary(t.node[k], t.node[(k + 1) % 3]);
+      t.cornerActive[k] = onBoundary(t.node[k]);
+    }
+  const double r = 0.5, slack = 0.2;
+  int dropped = 0, checked = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec3 c(uniform(rng, -4, 4), uniform(rng, -4, 4), uniform(rng, -0.8, 0.8));
+    for (const WallTriangle& t : mesh) {
+      if (sphereMayMeet(t, c, r, slack, true)) continue;
+      ++dropped;
+      for (int m = 0; m < 20; ++m) {
+        Vec3 d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+        d *= uniform(rng, 0, slack) / d.norm();
+        ++checked;
+        EXPECT_FALSE(sphereTriangleFrame(c + d, r, t).has_value()) << "at " << c.transpose();
+      }
+    }
+  }
+  EXPECT_GT(dropped, 2000 * 10);  // of 18 triangles, most are out of reach of most spheres
+  EXPECT_GT(checked, 0);
+}
+
 TEST(TriangleWall, DegenerateTriangleHasNoNormal) {
   EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0, 0)}).has_value());
   EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)}).has_value());

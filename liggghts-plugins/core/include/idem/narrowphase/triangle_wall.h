@@ -47,6 +47,10 @@ struct WallTriangle {
   /// Of two triangles sharing an edge, the one that counts a corner lying exactly on their
   /// common side plane (ties are measure-zero but happen in aligned test scenes).
   std::array<bool, 3> ownsEdge{{true, true, true}};
+  /// Each edge's normal x edge vector, towards the opposite node, and -1e-9 |edge|^2: whether
+  /// a point of the plane lies on the triangle, up to rounding (setSidePlanes).
+  std::array<Vec3, 3> edgeInward;
+  std::array<double, 3> edgeTolerance{{0.0, 0.0, 0.0}};
   /// Boundary or convex-crease edges and corners where a feature contact may start (LIGGGHTS's
   /// edgeActive / cornerActive: one triangle per shared edge or corner).
   std::array<bool, 3> edgeActive{{false, false, false}};
@@ -57,7 +61,7 @@ struct WallTriangle {
 /// area below `relativeArea` times the square of its longest edge.
 std::optional<Vec3> triangleNormal(const std::array<Vec3, 3>& node, double relativeArea = 1e-10);
 
-/// Sets the side planes of t from its nodes and normal: for edge k, the plane through the edge
+/// Sets the side planes (and edgeInward) of t from its nodes and normal: for edge k, the plane through the edge
 /// perpendicular to the triangle (boundary, neighbourNormal[k] empty), or the bisector of the
 /// triangle's plane and its neighbour's across the edge (either orientation of the neighbour's
 /// normal; pass the neighbour's own `normal` so that both compute the same plane).
@@ -102,6 +106,10 @@ bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle,
 int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
                 const WallTriangle& t);
 
+/// Whether triangle b lies in a's plane: normals within cos(angle) (either orientation) and
+/// b's nodes within `distance` of a's plane.
+bool coplanar(const WallTriangle& a, const WallTriangle& b, double cosAngle, double distance);
+
 /// Sum of the spring parts of coplanar triangles (same oriented normal and plane).
 SpringPart mergeSprings(const std::vector<SpringPart>& parts);
 
@@ -120,6 +128,17 @@ std::optional<ContactResult> triangleFeatureContact(const Body& particle, const 
 /// Whether the particle's bounding sphere reaches an active edge or corner of the triangle
 /// (cheap test before triangleFeatureContact).
 bool reachesActiveFeature(const Body& particle, const WallTriangle& t);
+
+/// Distance from x to the triangle (to its closest point).
+double distanceToTriangle(const WallTriangle& t, const Vec3& x);
+
+/// Whether a sphere (centre c, radius r) can meet the triangle in sphereTriangleFrame after the
+/// two have moved apart by at most `slack` (a candidate test at a neighbour-list build): within
+/// r + slack of the triangle and, when `fixedRegions` (a mesh that does not move: the side
+/// planes stay), with the centre within slack of the triangle's region or an active edge or
+/// corner within r + slack. Conservative: false only for pairs that cannot touch.
+bool sphereMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
+                   bool fixedRegions);
 
 /// Where a sphere (centre c, radius r) meets the triangle, as the wall point and the normal
 /// towards the centre: the face when the foot of the perpendicular from c lies in the
