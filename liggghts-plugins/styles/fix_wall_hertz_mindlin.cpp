@@ -422,28 +422,86 @@ void FixWallHertzMindlin::meshContacts(int i, std::vector<MeshContact>& out) {
     const auto c = idem::contact::sphereWallContact(
         body, atom->radius[i], frame->point, frame->normal, mesh_->velocityAt(cand, frame->point));
     if (!c) continue;
-    out.push_back(MeshContact{*c, mesh_->materialType(cand), mesh_->key(cand)});
+    MeshContact& added = out.emplace_back();
+    added.contact = *c;
+    added.materialType = mesh_->materialType(cand);
+    added.key = mesh_->key(cand);
+    added.candidate = k;
   }
 }
 
+bool FixWallHertzMindlin::mayMeet(int i, const idem::narrowphase::WallTriangle& t, double slack,
+                                  bool fixed) const {
+  return idem::narrowphase::sphereMayMeet(t, toVec3(atom->x[i]), atom->radius[i], slack, fixed);
+}
+
 double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
-  if (double* record = history_->find(i, c.key, false)) return record;
-  double* record = history_->find(i, c.key, true);
-  for (int m = 0; m < c.memberCount; ++m)  // the facet's record, kept under another triangle
-    if (c.members[m] != c.key)
-      if (const double* old = history_->find(i, c.members[m], false)) {
-        std::copy(old, old + history_->historySize(), record);
-        break;
-      }
-  return record;
+  long& record = meshRecords_[c.candidate];
+  if (record < 0)
+    record = history_->recordIndex(i, c.key, true);
+  else
+    history_->markVisited(record);
+  double* values = history_->values(record);
+  const int size = history_->historySize();
+  const auto live = [size](const double* v) {
+    return std::any_of(v, v + size, [](double x) { return x != 0.0; });
+  };
+  if (live(values)) return values;
+  // A fresh record takes over the live one of the same contact kept under another triangle of
+  // its plane (it moved on across a shared edge; stock's mesh history does the same), which is
+  // zeroed: a polyhedron's facet names its triangles, a sphere's are its coplanar candidates.
+  const auto takeOver = [&](int key) {
+    const long other = key == c.key ? -1 : history_->recordIndex(i, key, false);
+    if (other < 0 || !live(history_->values(other))) return false;
+    std::copy_n(history_->values(other), size, values);
+    std::fill_n(history_->values(other), size, 0.0);
+    return true;
+  };
+  if (c.memberCount > 0) {
+    for (int m = 0; m < c.memberCount; ++m)
+      if (takeOver(c.members[m])) break;
+    return values;
+  }
+  const auto& own = mesh_->triangle(mesh_->candidate(c.candidate));
+  const double sameDirection = std::cos(idem::narrowphase::Tolerances{}.featureAngle);
+  for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k) {
+    const auto& cand = mesh_->candidate(k);
+    if (k != c.candidate &&
+        idem::narrowphase::coplanar(own, mesh_->triangle(cand), sameDirection, 1e-3 * atom->radius[i]) &&
+        takeOver(mesh_->key(cand)))
+      break;
+  }
+  return values;
+}
+
+void FixWallHertzMindlin::zeroUnusedRecords(int i) {
+  for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k) {
+    long& record = meshRecords_[k];
+    if (record == kAbsent) continue;
+    bool used = false;
+    for (const MeshContact& c : meshContacts_) used = used || c.candidate == k;
+    if (used) continue;
+    if (record == kUnknown) record = history_->recordIndex(i, mesh_->key(mesh_->candidate(k)), false);
+    if (record >= 0) std::fill_n(history_->values(record), history_->historySize(), 0.0);
+    record = kAbsent;
+  }
 }
 
 void FixWallHertzMindlin::meshPostForce() {
   const int* type = atom->type;
   const int* mask = atom->mask;
   const int nlocal = atom->nlocal;
-  if (neighbor->ago == 0) mesh_->check(atom->radius, mask, groupbit, nlocal);
-  mesh_->update(nlocal, neighbor->ago == 0);
+  if (neighbor->ago == 0) mesh_->checkRadii(atom->radius, mask, groupbit, nlocal);
+  const auto mayMeetMesh = [this](int i, const idem::narrowphase::WallTriangle& t, double slack,
+                                  bool fixed) { return mayMeet(i, t, slack, fixed); };
+  if (mesh_->update(nlocal, neighbor->ago == 0, mayMeetMesh)) {
+    meshRecords_.assign(mesh_->candidateCount(), kUnknown);
+    fullSweepDue_ = true;
+  }
+  if (history_->generation() != cachedGeneration_) {  // records moved: the indices are stale
+    std::fill(meshRecords_.begin(), meshRecords_.end(), kUnknown);
+    cachedGeneration_ = history_->generation();
+  }
   history_->beginSweep();
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit) || mesh_->firstCandidate(i) == mesh_->lastCandidate(i)) continue;
@@ -458,6 +516,11 @@ void FixWallHertzMindlin::meshPostForce() {
       const Vec3 force = result.normalForce + result.tangentialForce;
       applyToAtom(i, force, c.contact.leverI.cross(force));
     }
+    if (static_cast<int>(meshContacts_.size()) < mesh_->lastCandidate(i) - mesh_->firstCandidate(i))
+      zeroUnusedRecords(i);
   }
-  history_->endSweep();
+  // as the primitive walls: the first sweep over new candidates erases the records of every
+  // contact it did not visit; afterwards an opened contact's record is zeroed in place
+  if (fullSweepDue_) history_->endSweep();
+  fullSweepDue_ = false;
 }

@@ -47,11 +47,13 @@ class FixWallHertzMindlin : public Fix {
   enum class Primitive { XPlane, YPlane, ZPlane, ZCylinder, Mesh };
   /// One contact of an atom with a mesh wall: the kinematics, the material type of the mesh,
   /// the history key (a triangle's) and the keys under which the contact's record may have
-  /// been kept last step (the other triangles of a merged flat facet).
+  /// been kept last step (the other triangles of a merged flat facet; none: those of the
+  /// atom's candidates in the triangle's plane).
   struct MeshContact {
     idem::contact::Contact contact;
     int materialType = 1;
     int key = 0;
+    int candidate = -1;  ///< its (main) candidate of mesh()
     static constexpr int kMembers = 8;  // facets of more triangles keep the first ones
     std::array<int, kMembers> members{};
     int memberCount = 0;
@@ -66,6 +68,10 @@ class FixWallHertzMindlin : public Fix {
   virtual double particleSize(int i) const;
   /// The contacts of local atom i with the mesh triangles it may touch (mesh() candidates).
   virtual void meshContacts(int i, std::vector<MeshContact>& out);
+  /// Whether local atom i can meet mesh triangle t before the next neighbour-list build
+  /// (MeshWallTriangles::MayMeet): the sphere test.
+  virtual bool mayMeet(int i, const idem::narrowphase::WallTriangle& t, double slack,
+                       bool fixed) const;
   const MeshWallTriangles& mesh() const { return *mesh_; }
   /// Closest wall point and normal towards the particle, for centre x.
   bool wallFrame(const idem::contact::Vec3& x, idem::contact::Vec3& point,
@@ -104,8 +110,12 @@ class FixWallHertzMindlin : public Fix {
   /// A contact's force and moment on local atom i, and the reaction into the wall's total.
   void applyToAtom(int i, const idem::contact::Vec3& force, const idem::contact::Vec3& moment);
   void meshPostForce();
-  /// The history record of a mesh contact: under its key, else taken over from a member's.
+  /// The history record of a mesh contact: under its key; a fresh (zero) one takes over the
+  /// live record of another of its members (MeshContact), which is zeroed.
   double* meshRecord(int i, const MeshContact& c);
+  /// Zeroes the records of atom i's candidates that gave no contact this step.
+  void zeroUnusedRecords(int i);
+  std::vector<long> meshRecords_;  // per mesh candidate, as candidateRecords_
 
   Primitive primitive_ = Primitive::ZPlane;
   double position_ = 0.0;            // plane coordinate, or cylinder radius

@@ -78,6 +78,12 @@ double FixWallPolyhedron::particleSize(int i) const {
   return templateSieve_[t] * shapes_->equivalentDiameter(i);
 }
 
+bool FixWallPolyhedron::mayMeet(int i, const np::WallTriangle& t, double slack, bool fixed) const {
+  // a polyhedron's corner in a crease's region may lie beyond the triangle: every triangle of
+  // the mesh lists (within the bounding radius + slack of its plane and edges) stays
+  return shapes_->isPolyhedron(i) || FixWallHertzMindlin::mayMeet(i, t, slack, fixed);
+}
+
 void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::meshContacts(i, out);
   np::Body body;
@@ -93,9 +99,12 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
     const auto& cand = mesh().candidate(k);
     const auto c = np::makeWallContact(r, state, L, mesh().velocityAt(cand, r.contactPoint));
     if (!c) return;
-    out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand)});
-    if (!facet) return;
+    out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand), k});
     MeshContact& added = out.back();
+    if (!facet) {  // an edge or corner contact keeps the record of its own triangle only
+      added.members[added.memberCount++] = added.key;
+      return;
+    }
     for (int m : facet->candidates)
       if (added.memberCount < MeshContact::kMembers)
         added.members[added.memberCount++] = mesh().key(mesh().candidate(m));

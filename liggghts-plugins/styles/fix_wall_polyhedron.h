@@ -30,18 +30,19 @@ class FixWallPolyhedron : public FixWallHertzMindlin {
                  idem::contact::Contact& contact) override;
   double particleSize(int i) const override;
   void meshContacts(int i, std::vector<MeshContact>& out) override;
+  bool mayMeet(int i, const idem::narrowphase::WallTriangle& t, double slack,
+               bool fixed) const override;
 
  private:
   FixPolyhedronShapes* shapes_ = nullptr;
-  mutable std::vector<double> templateSieve_;
+  mutable std::vector<double> templateSieve_;  // square-channel size of each unit template
   struct Facet {  // the corner springs of one atom on one plane of a mesh: one contact
     idem::narrowphase::FacetSprings springs;
     std::vector<int> candidates;   // the triangles holding its corners
     int main = -1, mainCount = 0;  // the one holding most (the history key)
   };
   std::vector<Facet> facets_;                  // reused
-  std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k  //
-                                               // square-channel size of each unit template
+  std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k
 };
 
 }  // namespace LAMMPS_NS

@@ -89,6 +89,12 @@ void MeshWallTriangles::check(const double* radius, const int* mask, int groupbi
                std::to_string(onEdge[k] + 1) + " triangles (at most 2 accepted)");
     }
   }
+  checkRadii(radius, mask, groupbit, nlocal);
+}
+
+void MeshWallTriangles::checkRadii(const double* radius, const int* mask, int groupbit,
+                                   int nlocal) {
+  auto fail = [&](const std::string& what) { error->one(FLERR, (style_ + ": " + what).c_str()); };
   // fix neighlist/mesh finds atoms within radius + skin of a triangle in bins reaching
   // 0.5 (cutneighmax - skin) + skin: a larger grain would be missed
   const double rmax = 0.5 * (neighbor->cutneighmax - neighbor->skin);
@@ -140,7 +146,7 @@ void MeshWallTriangles::buildTriangles(int m, bool topology) {
   }
 }
 
-void MeshWallTriangles::update(int nlocal, bool rebuilt) {
+bool MeshWallTriangles::update(int nlocal, bool rebuilt, const MayMeet& mayMeet) {
   across_.resize(meshes_.size());
   velocity_.assign(meshes_.size(), nullptr);
   // fix neighlist/mesh rebuilds its lists only with the neighbour lists: so do the candidates
@@ -153,30 +159,33 @@ void MeshWallTriangles::update(int nlocal, bool rebuilt) {
     auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
     if (v) velocity_[m] = v->begin();
   }
-  if (!relist) return;
-  first_.assign(nlocal + 1, 0);
+  if (!relist) return false;
+  kept_.clear();
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
-    const std::size_t nall = triangles_[m].size();
-    // count the candidates of each atom (first_[i + 1]), then fill (counting sort by atom)
-    for (std::size_t t = 0; t < nall; ++t)
-      for (int i : list->get_contact_list(t))
-        if (i < nlocal) ++first_[i + 1];
-  }
-  for (int i = 0; i < nlocal; ++i) first_[i + 1] += first_[i];
-  candidates_.resize(first_[nlocal]);
-  fill_.assign(first_.begin(), first_.end() - 1);
-  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    TriMesh* mesh = meshes_[m]->triMesh();
+    // until the next build an atom moves by at most skin/2, and so does each node of a moving
+    // mesh (LIGGGHTS's triggers; stock's mesh lists use the same margins)
+    const bool fixed = !mesh->isMoving() && !mesh->isDeforming();
+    const double slack = (fixed ? 0.5 : 1.0) * neighbor->skin;
     FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
     const int nall = static_cast<int>(triangles_[m].size());
     for (int t = 0; t < nall; ++t)
       for (int i : list->get_contact_list(t))
-        if (i < nlocal) candidates_[fill_[i]++] = Candidate{static_cast<int>(m), t};
+        if (i < nlocal && mayMeet(i, triangles_[m][t], slack, fixed))
+          kept_.emplace_back(i, Candidate{static_cast<int>(m), t});
   }
-  // in the order of the triangles' global keys: the same sums on any number of ranks
+  // per atom (counting sort), in the order of the triangles' global keys: the same sums on any
+  // number of ranks
+  first_.assign(nlocal + 1, 0);
+  for (const auto& p : kept_) ++first_[p.first + 1];
+  for (int i = 0; i < nlocal; ++i) first_[i + 1] += first_[i];
+  candidates_.resize(first_[nlocal]);
+  fill_.assign(first_.begin(), first_.end() - 1);
+  for (const auto& p : kept_) candidates_[fill_[p.first]++] = p.second;
   for (int i = 0; i < nlocal; ++i)
     std::sort(candidates_.begin() + first_[i], candidates_.begin() + first_[i + 1],
               [this](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
+  return true;
 }
 
 Vec3 MeshWallTriangles::velocityAt(const Candidate& c, const Vec3& x) const {

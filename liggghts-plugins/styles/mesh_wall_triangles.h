@@ -4,6 +4,7 @@
 // fix wall/polyhedron in their `mesh n_meshes N meshes ID ...` form.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,17 +24,25 @@ class MeshWallTriangles : protected Pointers {
   /// Checks the meshes (degenerate, non-manifold triangles) and the neighbour setup against the
   /// grains' radii: error->all naming what is wrong.
   void check(const double* radius, const int* mask, int groupbit, int nlocal);
+  /// The grains' part of check, for every neighbour-list build (grains inserted later).
+  void checkRadii(const double* radius, const int* mask, int groupbit, int nlocal);
 
   /// One candidate (atom, triangle) of this step.
   struct Candidate {
     int mesh = 0, tri = 0;  ///< mesh index, local triangle index (owned or ghost)
   };
+  /// Whether local atom i can meet triangle t before the next neighbour-list build, when the
+  /// two move apart by at most `slack` in the meantime; `fixed`: the mesh does not move.
+  using MayMeet = std::function<bool(int i, const idem::narrowphase::WallTriangle& t,
+                                     double slack, bool fixed)>;
   /// Brings the triangles up to date (all of them after a neighbour-list build, `rebuilt`, or
-  /// when the mesh moves; nothing otherwise) and lists, per local atom, its candidate
-  /// triangles (firstCandidate(i) .. lastCandidate(i)).
-  void update(int nlocal, bool rebuilt);
+  /// when the mesh moves; nothing otherwise) and, after a build, lists per local atom its
+  /// candidate triangles (firstCandidate(i) .. lastCandidate(i)): those of the meshes'
+  /// neighbour lists that mayMeet keeps. Returns whether the candidates were listed anew.
+  bool update(int nlocal, bool rebuilt, const MayMeet& mayMeet);
   int firstCandidate(int i) const { return first_[i]; }
   int lastCandidate(int i) const { return first_[i + 1]; }
+  int candidateCount() const { return static_cast<int>(candidates_.size()); }
   const Candidate& candidate(int k) const { return candidates_[k]; }
   const idem::narrowphase::WallTriangle& triangle(const Candidate& c) const {
     return triangles_[c.mesh][c.tri];
@@ -63,6 +72,7 @@ class MeshWallTriangles : protected Pointers {
   std::vector<std::vector<idem::narrowphase::WallTriangle>> triangles_;
   std::vector<Candidate> candidates_;
   std::vector<int> first_;
+  std::vector<std::pair<int, Candidate>> kept_;  // (atom, candidate) of a listing, reused
   std::vector<int> fill_;
 };
 
