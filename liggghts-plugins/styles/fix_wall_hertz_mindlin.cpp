@@ -515,6 +515,8 @@ void FixWallHertzMindlin::meshPostForce() {
       result.history.toArray(record);
       const Vec3 force = result.normalForce + result.tangentialForce;
       applyToAtom(i, force, c.contact.leverI.cross(force));
+      const auto& cand = mesh_->candidate(c.candidate);
+      if (mesh_->feedsMesh(cand)) mesh_->addToMesh(i, cand, force, c.contact.leverI);
     }
     if (static_cast<int>(meshContacts_.size()) < mesh_->lastCandidate(i) - mesh_->firstCandidate(i))
       zeroUnusedRecords(i);

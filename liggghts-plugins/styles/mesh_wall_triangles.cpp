@@ -64,6 +64,9 @@ int MeshWallTriangles::materialType(const Candidate& c) const {
 void MeshWallTriangles::check(const double* radius, const int* mask, int groupbit, int nlocal) {
   auto fail = [&](const std::string& what) { error->one(FLERR, (style_ + ": " + what).c_str()); };
   keyOffset_.assign(meshes_.size() + 1, 0);
+  feedsMesh_.assign(meshes_.size(), false);
+  for (std::size_t m = 0; m < meshes_.size(); ++m)
+    feedsMesh_[m] = meshes_[m]->get_module("stress") || meshes_[m]->get_module("servo");
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     TriMesh* mesh = meshes_[m]->triMesh();
     keyOffset_[m + 1] = keyOffset_[m] + mesh->sizeGlobal();
@@ -198,4 +201,11 @@ Vec3 MeshWallTriangles::velocityAt(const Candidate& c, const Vec3& x) const {
   const double det = a * cc - b * b;
   const double l1 = (cc * p - b * q) / det, l2 = (a * q - b * p) / det, l0 = 1.0 - l1 - l2;
   return l0 * vec(vel[c.tri][0]) + l1 * vec(vel[c.tri][1]) + l2 * vec(vel[c.tri][2]);
+}
+
+void MeshWallTriangles::addToMesh(int i, const Candidate& c, const Vec3& force,
+                                  const Vec3& lever) const {
+  const Vec3 point = vec(atom->x[i]) + lever;
+  Vec3 f = force, arm = lever, v = velocityAt(c, point);  // copies: the modules write on them
+  meshes_[c.mesh]->add_particle_contribution(i, f.data(), arm.data(), c.tri, v.data());
 }

@@ -55,6 +55,13 @@ class MeshWallTriangles : protected Pointers {
   /// The material (atom type) of the candidate's mesh: `type` of its fix mesh/surface.
   int materialType(const Candidate& c) const;
   int meshCount() const { return static_cast<int>(meshes_.size()); }
+  /// Whether the candidate's fix mesh/surface has a mesh module (stress, servo) that takes the
+  /// grains' forces, as stock's mesh walls feed it.
+  bool feedsMesh(const Candidate& c) const { return feedsMesh_[c.mesh]; }
+  /// Gives the mesh's modules the force `force` on local atom i at arm `lever` from its centre
+  /// (stock's add_particle_contribution: the mesh's force and torque, per-triangle stress, wear).
+  void addToMesh(int i, const Candidate& c, const idem::narrowphase::Vec3& force,
+                 const idem::narrowphase::Vec3& lever) const;
 
  private:
   /// The triangles' nodes, normals and side planes; with `topology`, first their neighbours
@@ -68,6 +75,7 @@ class MeshWallTriangles : protected Pointers {
   std::vector<double***> velocity_;  // per mesh: node velocities of fix move/mesh, or null
   std::string style_;
   std::vector<FixMeshSurface*> meshes_;
+  std::vector<bool> feedsMesh_;  // per mesh (check)
   std::vector<int> keyOffset_;  // per mesh: keys of its triangles start here
   std::vector<std::vector<idem::narrowphase::WallTriangle>> triangles_;
   std::vector<Candidate> candidates_;
