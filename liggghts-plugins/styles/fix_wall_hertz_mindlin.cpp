@@ -437,24 +437,29 @@ bool FixWallHertzMindlin::mayMeet(int i, const idem::narrowphase::WallTriangle& 
 
 double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
   long& record = meshRecords_[c.candidate];
-  if (record < 0)
-    record = history_->recordIndex(i, c.key, true);
-  else
+  if (record >= 0) {
     history_->markVisited(record);
+    return history_->values(record);
+  }
+  record = history_->recordIndex(i, c.key, true);
   double* values = history_->values(record);
   const int size = history_->historySize();
   const auto live = [size](const double* v) {
-    return std::any_of(v, v + size, [](double x) { return x != 0.0; });
+    for (int k = 0; k < size; ++k)
+      if (v[k] != 0.0) return true;
+    return false;
   };
   if (live(values)) return values;
   // A fresh record takes over the live one of the same contact kept under another triangle of
   // its plane (it moved on across a shared edge; stock's mesh history does the same), which is
   // zeroed: a polyhedron's facet names its triangles, a sphere's are its coplanar candidates.
-  const auto takeOver = [&](int key) {
-    const long other = key == c.key ? -1 : history_->recordIndex(i, key, false);
+  const auto takeOver = [&](int k) {
+    if (k == c.candidate) return false;
+    const long other = history_->recordIndex(i, mesh_->key(mesh_->candidate(k)), false);
     if (other < 0 || !live(history_->values(other))) return false;
     std::copy_n(history_->values(other), size, values);
     std::fill_n(history_->values(other), size, 0.0);
+    meshRecords_[k] = kAbsent;  // a zero record: found afresh when it is used again
     return true;
   };
   if (c.memberCount > 0) {
@@ -464,13 +469,11 @@ double* FixWallHertzMindlin::meshRecord(int i, const MeshContact& c) {
   }
   const auto& own = mesh_->triangle(mesh_->candidate(c.candidate));
   const double sameDirection = std::cos(idem::narrowphase::Tolerances{}.featureAngle);
-  for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k) {
-    const auto& cand = mesh_->candidate(k);
-    if (k != c.candidate &&
-        idem::narrowphase::coplanar(own, mesh_->triangle(cand), sameDirection, 1e-3 * atom->radius[i]) &&
-        takeOver(mesh_->key(cand)))
+  for (int k = mesh_->firstCandidate(i); k < mesh_->lastCandidate(i); ++k)
+    if (idem::narrowphase::coplanar(own, mesh_->triangle(mesh_->candidate(k)), sameDirection,
+                                    1e-3 * atom->radius[i]) &&
+        takeOver(k))
       break;
-  }
   return values;
 }
 

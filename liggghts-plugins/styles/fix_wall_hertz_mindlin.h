@@ -46,8 +46,8 @@ class FixWallHertzMindlin : public Fix {
  protected:
   enum class Primitive { XPlane, YPlane, ZPlane, ZCylinder, Mesh };
   /// One contact of an atom with a mesh wall: the kinematics, the material type of the mesh,
-  /// the history key (a triangle's) and the keys under which the contact's record may have
-  /// been kept last step (the other triangles of a merged flat facet; none: those of the
+  /// the history key (a triangle's) and the candidates under whose keys the contact's record
+  /// may have been kept last step (the other triangles of a merged flat facet; none: the
   /// atom's candidates in the triangle's plane).
   struct MeshContact {
     idem::contact::Contact contact;

@@ -102,12 +102,11 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
     out.push_back(MeshContact{*c, mesh().materialType(cand), mesh().key(cand), k});
     MeshContact& added = out.back();
     if (!facet) {  // an edge or corner contact keeps the record of its own triangle only
-      added.members[added.memberCount++] = added.key;
+      added.members[added.memberCount++] = k;
       return;
     }
     for (int m : facet->candidates)
-      if (added.memberCount < MeshContact::kMembers)
-        added.members[added.memberCount++] = mesh().key(mesh().candidate(m));
+      if (added.memberCount < MeshContact::kMembers) added.members[added.memberCount++] = m;
   };
   const np::Tolerances tolerances;
   const double sameDirection = std::cos(tolerances.featureAngle);
