@@ -5,8 +5,9 @@ zcylinder, within the spread over insertion seeds. validation/polyhedra/in/in.pa
 cylinder line swapped (in/stl.styles vs in/zcylinder.styles); porosity of the central sub-volume
 (1 L from wall and floor, 1.5 L below the top centre) from the grain volumes whose centres lie
 in it, and of the whole bed (as validation/polyhedra/validate.py).
-  /usr/bin/python3 validation/mesh-walls/porosity.py EXE [SEEDS]
-Writes results/porosity.csv and results/porosity.md; exits 1 if the check fails."""
+  [RANKS=2] /usr/bin/python3 validation/mesh-walls/porosity.py EXE [SEEDS]
+Writes results/porosity.csv and results/porosity.md (with RANKS=N > 1: each run under
+mpirun -np N, into results/porosity_Nranks.*); exits 1 if the check fails."""
 import math, os, subprocess, sys, tempfile, time
 import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -14,6 +15,9 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 EXE = sys.argv[1]
 SEEDS = [int(s) for s in (sys.argv[2].split(",") if len(sys.argv) > 2 else ["32452843", "49979687", "67867967"])]
 NP, RCYL, L, TSETTLE = 150, 0.015, 0.004, 0.1
+RANKS = int(os.environ.get("RANKS", "1"))
+SUFFIX = "" if RANKS == 1 else f"_{RANKS}ranks"
+MPI = [] if RANKS == 1 else ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(RANKS)]
 WORK = tempfile.mkdtemp(prefix="mesh-porosity.")
 STL = os.path.join(WORK, "cyl.stl")
 subprocess.check_call(["/usr/bin/python3", os.path.join(HERE, "in", "make_cylinder_stl.py"), STL,
@@ -21,7 +25,7 @@ subprocess.check_call(["/usr/bin/python3", os.path.join(HERE, "in", "make_cylind
 
 def run(kind, seed):
     tag = f"{kind}_{seed}"
-    cmd = [EXE, "-in", os.path.join(ROOT, "validation", "polyhedra", "in", "in.pack"), "-log", "none",
+    cmd = MPI + [EXE, "-in", os.path.join(ROOT, "validation", "polyhedra", "in", "in.pack"), "-log", "none",
            "-var", "KIND", kind, "-var", "STL", STL, "-var", "NC", "25", "-var", "AR", "1.0",
            "-var", "NP", str(NP), "-var", "RCYL", str(RCYL), "-var", "L", str(L), "-var", "TSETTLE",
            str(TSETTLE), "-var", "DIR", os.path.join(HERE, "in"), "-var", "OUT", tag, "-var", "SEED", str(seed)]
@@ -44,7 +48,7 @@ def run(kind, seed):
 
 rows = [run(kind, s) for s in SEEDS for kind in ("zcylinder", "stl")]
 os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-with open(os.path.join(HERE, "results", "porosity.csv"), "w") as f:
+with open(os.path.join(HERE, "results", f"porosity{SUFFIX}.csv"), "w") as f:
     f.write("cylinder,seed,grains,porosity_subvolume,porosity_bed,grains_outside_cylinder,wall_s\n")
     for r in rows:
         f.write(f"{r['kind']},{r['seed']},{r['n']},{r['por']:.5f},{r['bed']:.5f},{r['escaped']},{r['wall']:.0f}\n")
@@ -65,11 +69,11 @@ fails += esc > 0
 lines.append(f"{'ok  ' if esc == 0 else 'FAIL'} no grain centre outside the cylinder ({esc})")
 stamp = (f"date {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; commit "
          + subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-         + f"; machine {os.uname().nodename}; command: /usr/bin/python3 validation/mesh-walls/porosity.py {EXE} {','.join(map(str, SEEDS))}")
-with open(os.path.join(HERE, "results", "porosity.md"), "w") as f:
+         + f"; machine {os.uname().nodename}; command: RANKS={RANKS} /usr/bin/python3 validation/mesh-walls/porosity.py {EXE} {','.join(map(str, SEEDS))}")
+with open(os.path.join(HERE, "results", f"porosity{SUFFIX}.md"), "w") as f:
     f.write("# Porosity: STL cylinder against zcylinder (issue 20, item 2)\n\n" + stamp + "\n\n"
             + f"{NP} grains (25 corners, AR 1, L = {L} m) in a cylinder of radius {RCYL} m (64 facets), "
-            + f"floor zplane 0, settled {TSETTLE} s after the fall; {len(SEEDS)} insertion seeds.\n\n"
+            + f"floor zplane 0, settled {TSETTLE} s after the fall; {len(SEEDS)} insertion seeds; {RANKS} MPI rank(s).\n\n"
             + "\n".join("    " + l for l in lines) + "\n")
 print("\n".join(lines))
 sys.exit(1 if fails else 0)
