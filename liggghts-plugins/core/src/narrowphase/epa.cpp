@@ -62,9 +62,6 @@ struct Polytope {
     setFace(faces.back(), verts.data(), a, b, c, fallbackNormal);
     return static_cast<int>(faces.size()) - 1;
   }
-  bool contains(const SupportPoint& w) const {
-    return containsPair(verts.data(), static_cast<int>(verts.size()), w);
-  }
   bool visible(const EpaFace& f, const Vec3& w) const { return f.n.dot(w - verts[f.v[0]].w) > 0.0; }
 };
 
@@ -135,11 +132,9 @@ void tetrahedronFaces(const Simplex& s, std::array<EpaFace, 4>& faces) {
   }
 }
 
-/// The tetrahedron as a closed, outward-oriented triangle mesh.
-void initialPolytope(const Simplex& s, Polytope& poly) {
-  for (int k = 0; k < 4; ++k) poly.verts.push_back(s.p[k]);
-  std::array<EpaFace, 4> faces;
-  tetrahedronFaces(s, faces);
+/// The tetrahedron with its faces (tetrahedronFaces) as a closed, outward-oriented mesh.
+void initialPolytope(const Simplex& s, const std::array<EpaFace, 4>& faces, Polytope& poly) {
+  poly.verts.assign(s.p.begin(), s.p.begin() + 4);
   poly.faces.assign(faces.begin(), faces.end());
 }
 
@@ -232,8 +227,6 @@ EpaResult finish(const SupportPoint* verts, int count, const EpaFace& face, int 
   return r;
 }
 
-/// Phases 3-4 repeated from a closed polytope enclosing the origin until the closest face's
-/// support adds nothing (converged) or the iteration budget ends.
 EpaResult finish(const Polytope& poly, int f, int iterations, bool converged) {
   return finish(poly.verts.data(), static_cast<int>(poly.verts.size()), poly.faces[f], iterations,
                 converged);
@@ -249,6 +242,8 @@ bool supportAddsNothing(const SupportPoint* verts, int count, const EpaFace& fac
   return containsPair(verts, count, w) || face.n.dot(w.w) - face.dist <= eps;
 }
 
+/// Phases 3-4 repeated from a closed polytope enclosing the origin until the closest face's
+/// support adds nothing (converged) or the iteration budget ends.
 EpaResult expand(const PosedPair& pair, Polytope& poly, int& hintI, int& hintJ, double scale,
                  int maxIterations) {
   thread_local std::vector<HorizonEdge> horizon;
@@ -286,8 +281,10 @@ EpaResult epa(const PosedPair& pair, const Simplex& simplex, int& hintI, int& hi
               int maxIterations) {
   Simplex s = simplex;
   if (!blowUpToTetrahedron(pair, s, hintI, hintJ, scale)) return EpaResult{};
+  std::array<EpaFace, 4> faces;
+  tetrahedronFaces(s, faces);
   Polytope& poly = emptyPolytope();
-  initialPolytope(s, poly);
+  initialPolytope(s, faces, poly);
   return expand(pair, poly, hintI, hintJ, scale, maxIterations);
 }
 
@@ -315,7 +312,7 @@ bool epaFromEnclosing(const PosedPair& pair, const Simplex& tetrahedron, int& hi
     hintI = startI, hintJ = startJ;
   }
   Polytope& poly = emptyPolytope();
-  initialPolytope(tetrahedron, poly);
+  initialPolytope(tetrahedron, faces, poly);
   result = expand(pair, poly, hintI, hintJ, scale, maxIterations);
   return true;
 }
