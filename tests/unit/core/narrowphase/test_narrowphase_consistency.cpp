@@ -247,77 +247,75 @@ TEST(NarrowPhaseConsistency, PenetrationVectorSeparatesAndIsMinimal) {
   EXPECT_GT(colliding, 150);
 }
 
-TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocks) {
-  // A cube on a slab tilting from 0 to 0.02 rad (through the face-face / edge-face switch at
-  // featureAngle = 1e-3): the FAST contact point never jumps (no chatter between corners).
+// A unit cube on a slab tilting from 0 to 0.02 rad in 400 steps about y (through the face-face /
+// edge-face switch at featureAngle = 1e-3), its low face always s = 1e-3 deep: the largest move
+// of the FAST contact point between two steps, and its final position.
+struct RockingPath {
+  double worstJump = 0.0;
+  Vec3 final = Vec3::Constant(NAN);
+  bool allColliding = true;
+};
+constexpr double kRockDepth = 1e-3, kRockAngle = 0.02;
+constexpr int kRockSteps = 400;
+RockingPath rockCube(const FastOptions& options) {
   const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
                                 slab = shape::box(10.0, 10.0, 1.0);
   const Body j{&slab, {Vec3::Zero(), Quat::Identity()}};
-  const double s = 1e-3;
-  Vec3 previous = Vec3::Constant(NAN);
-  double worstJump = 0.0;
-  for (int k = 0; k <= 400; ++k) {
-    const double angle = 0.02 * k / 400.0;
-    const Quat Q(Eigen::AngleAxisd(angle, Vec3::UnitY()));
+  RockingPath path;
+  for (int k = 0; k <= kRockSteps; ++k) {
+    const Quat Q(Eigen::AngleAxisd(kRockAngle * k / kRockSteps, Vec3::UnitY()));
     const Mat3 R = Q.toRotationMatrix();
     const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
     SeparationCache cache;
-    const ContactResult r = fastContact(Body{&cube, {Vec3(0, 0, 0.5 + reach - s), Q}}, j, cache);
-    ASSERT_EQ(r.status, ContactStatus::Colliding);
-    if (k > 0) worstJump = std::max(worstJump, (r.contactPoint - previous).norm());
-    previous = r.contactPoint;
+    const ContactResult r =
+        fastContact(Body{&cube, {Vec3(0, 0, 0.5 + reach - kRockDepth), Q}}, j, cache, options);
+    path.allColliding = path.allColliding && r.status == ContactStatus::Colliding;
+    if (k > 0) path.worstJump = std::max(path.worstJump, (r.contactPoint - path.final).norm());
+    path.final = r.contactPoint;
   }
+  return path;
+}
+
+TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocks) {
+  // The section's area centroid (the default) never jumps (no chatter between corners).
+  const RockingPath path = rockCube(FastOptions{});
+  ASSERT_TRUE(path.allColliding);
+  const double s = kRockDepth;
   // Analytic path: while the whole face is below the slab top (theta < s/L) the section is the
   // face (point at x = 0); beyond, a strip of width w = s/theta at the low edge (x = L/2 - w/2).
   // Its fastest motion is dx/dtheta = s/(2 theta^2) = L^2/(2 s) at theta = s/L: continuous,
   // bounded by that slope times the step.
-  const double dTheta = 0.02 / 400.0;
-  EXPECT_LT(worstJump, 1.05 * dTheta / (2.0 * s) + 1e-9);
+  const double dTheta = kRockAngle / kRockSteps;
+  EXPECT_LT(path.worstJump, 1.05 * dTheta / (2.0 * s) + 1e-9);
   // final: low edge at x = (cos t - sin t) / 2, depth s; the section runs from where the
   // side face crosses the slab top (s tan t beyond the edge) to where the bottom face does
   // (s / tan t before it)
-  const double t = 0.02, edge = 0.5 * (std::cos(t) - std::sin(t));
-  EXPECT_NEAR(previous.x(), edge + 0.5 * (s * std::tan(t) - s / std::tan(t)), 1e-9);
-  EXPECT_NEAR(previous.y(), 0.0, 1e-12);
+  const double t = kRockAngle, edge = 0.5 * (std::cos(t) - std::sin(t));
+  EXPECT_NEAR(path.final.x(), edge + 0.5 * (s * std::tan(t) - s / std::tan(t)), 1e-9);
+  EXPECT_NEAR(path.final.y(), 0.0, 1e-12);
 }
 
 TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocksDepthWeighted) {
-  // A cube on a slab tilting from 0 to 0.02 rad (through the face-face / edge-face switch at
-  // featureAngle = 1e-3): the FAST contact point never jumps (no chatter between corners).
-  const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
-                                slab = shape::box(10.0, 10.0, 1.0);
-  const Body j{&slab, {Vec3::Zero(), Quat::Identity()}};
-  const double s = 1e-3;
   FastOptions depthWeighted;
   depthWeighted.facePoint = FacePoint::DepthWeighted;
-  Vec3 previous = Vec3::Constant(NAN);
-  double worstJump = 0.0;
-  for (int k = 0; k <= 400; ++k) {
-    const double angle = 0.02 * k / 400.0;
-    const Quat Q(Eigen::AngleAxisd(angle, Vec3::UnitY()));
-    const Mat3 R = Q.toRotationMatrix();
-    const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
-    SeparationCache cache;
-    const ContactResult r = fastContact(Body{&cube, {Vec3(0, 0, 0.5 + reach - s), Q}}, j, cache, depthWeighted);
-    ASSERT_EQ(r.status, ContactStatus::Colliding);
-    if (k > 0) worstJump = std::max(worstJump, (r.contactPoint - previous).norm());
-    previous = r.contactPoint;
-  }
+  const RockingPath path = rockCube(depthWeighted);
+  ASSERT_TRUE(path.allColliding);
+  const double s = kRockDepth;
   // Analytic path (the point is the depth-weighted centroid of the overlap, contact_patch.h):
   // while the whole face is below the slab top (theta < s/L), x = L^2 theta / (12 d_c) with the
   // depth d_c = s - L theta / 2 at the face's centre; beyond, the overlap is a wedge from depth s
   // at the low edge to 0 a width w = s/theta inside, x = L/2 - w/3. Both branches meet with the
   // same slope dx/dtheta = L^2/(3 s) at theta = s/L, the fastest motion: continuous, bounded by
   // that slope times the step (below the L^2/(2 s) of the section's area centroid).
-  const double dTheta = 0.02 / 400.0;
-  EXPECT_LT(worstJump, 1.05 * dTheta / (3.0 * s) + 1e-9);
+  const double dTheta = kRockAngle / kRockSteps;
+  EXPECT_LT(path.worstJump, 1.05 * dTheta / (3.0 * s) + 1e-9);
   // final: low edge at x = (cos t - sin t) / 2, depth s; the overlap's section by the x-z plane
   // is the triangle from where the side face crosses the slab top (s tan t beyond the edge)
   // through the edge (depth s) to where the bottom face does (s / tan t before it): its
   // centroid is the mean of the three
-  const double t = 0.02, edge = 0.5 * (std::cos(t) - std::sin(t));
-  EXPECT_NEAR(previous.x(), edge + (s * std::tan(t) - s / std::tan(t)) / 3.0, 1e-9);
-  EXPECT_NEAR(previous.y(), 0.0, 1e-12);
+  const double t = kRockAngle, edge = 0.5 * (std::cos(t) - std::sin(t));
+  EXPECT_NEAR(path.final.x(), edge + (s * std::tan(t) - s / std::tan(t)) / 3.0, 1e-9);
+  EXPECT_NEAR(path.final.y(), 0.0, 1e-12);
 }
 
 TEST(NarrowPhaseConsistency, MakeContactFillsKinematicsAndLeverArms) {

@@ -132,12 +132,15 @@ TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquare) {
   const double s = 1e-3;
   const Vec3 expected(0.15, 0.1, 0.5 - 0.5 * s);
   const Body j = placed(cube, Vec3::Zero());
-  const ContactResult r0 = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s)), j);
-  ASSERT_EQ(r0.status, ContactStatus::Colliding);
-  EXPECT_EQ(r0.type, ContactType::FaceFace);
-  EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
-  // tiny tilts: the point moves by O(angle), never jumps to a corner
+  // parallel faces: both rules give the centroid of the overlap square
+  for (FacePoint rule : {FacePoint::SectionCentroid, FacePoint::DepthWeighted}) {
+    const ContactResult r0 = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s)), j, rule);
+    ASSERT_EQ(r0.status, ContactStatus::Colliding);
+    EXPECT_EQ(r0.type, ContactType::FaceFace);
+    EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
+  }
+  // tiny tilts (the section's area centroid): the point moves by O(angle), never jumps to a corner
   std::mt19937_64 rng(43);
   for (double angle : {1e-10, 1e-8, 1e-6, 1e-5}) {
     for (int trial = 0; trial < 20; ++trial) {
@@ -152,17 +155,12 @@ TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquare) {
 }
 
 TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquareDepthWeighted) {
-  // Cube i on cube j, offset (0.3, 0.2), overlap 1e-3: the faces overlap on
-  // [-0.2, 0.5] x [-0.3, 0.5], centroid (0.15, 0.1), mid-plane z = 0.5 - overlap / 2.
+  // The scene of the test above (its untilted cube gives the square's centroid with either
+  // rule), with the depth-weighted rule.
   const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0);
   const double s = 1e-3;
   const Vec3 expected(0.15, 0.1, 0.5 - 0.5 * s);
   const Body j = placed(cube, Vec3::Zero());
-  const ContactResult r0 = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s)), j, FacePoint::DepthWeighted);
-  ASSERT_EQ(r0.status, ContactStatus::Colliding);
-  EXPECT_EQ(r0.type, ContactType::FaceFace);
-  EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
   // tiny tilts: the point moves continuously, never jumps to a corner. It is the centroid of
   // the overlap weighted by the depth d(x) = d_c + g . (x - c), linear over the square (the
   // resultant of a pressure proportional to the depth): c + J g / (A d_c), J the square's
