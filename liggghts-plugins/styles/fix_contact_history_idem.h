@@ -74,6 +74,8 @@ class FixContactHistoryIdem : public Fix {
   /// absent and !create. Creating never moves a record (generation() is unchanged).
   long recordIndex(int i, tagint partner, bool create);
   double* values(long index) { return valuesAt(index); }
+  /// Whether record 0 exists (storage is never returned, so it stays valid from then on).
+  bool hasStorage() const { return !chunks_.empty(); }
   void markVisited(long index) { stampAt(index) = sweep_; }
   /// Erases the records not visited in the last sweep and those whose values are all zero
   /// (a zeroed record is an opened contact kept in place between neighbour-list builds).

@@ -217,6 +217,12 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
   forgetStaleIndices();
   history_->beginSweep();
 
+  const bool anyRecord = history_->hasStorage();
+  // What a contact step touches of a record (a `history` law without twisting: its first
+  // three doubles), so that no second cache line is fetched for nothing.
+  const int footprint = keepsGeometry || options_.twisting != idem::contact::TwistingModel::Off
+                            ? historySize
+                            : idem::contact::lawFootprint(options_.tangential);
   long entry = 0;
   const long entryCount = static_cast<long>(entryRecords_.size());
   for (int ii = 0; ii < inum; ++ii) {
@@ -229,17 +235,20 @@ void PairHertzMindlin::compute(int eflag, int vflag) {
       // The records live with the atoms, not in neighbour order: ask for those of a pair a
       // few entries ahead so that their cache misses overlap this pair's work (unhidden, the
       // load of the history is a fifth of the sphere benchmark's time).
-      if (entry + kPrefetchAhead < entryCount) {
+      // Whether a pair touches is data, not a pattern: the record index is selected (an absent
+      // one fetches record 0, harmlessly), not branched on, which would mispredict often.
+      if (entry + kPrefetchAhead < entryCount && anyRecord) {
         const EntryRecords& ahead = entryRecords_[entry + kPrefetchAhead];
-        if (ahead.a >= 0) prefetchRecord(history_->values(ahead.a), historySize);
-        if (ahead.b >= 0) prefetchRecord(history_->values(ahead.b), historySize);
+        prefetchRecord(history_->values(std::max(ahead.a, 0L)), footprint);
+        if (ahead.b >= 0) prefetchRecord(history_->values(ahead.b), footprint);
       }
       EntryRecords& records = entryRecords_[entry];
       // Canonical order (lower tag first): every rank that sees this pair computes the same
       // bits, so 1 and N ranks give the same physics and both atoms' records stay identical.
-      const bool swapped = tag[j0] < tag[i0];
-      const int a = swapped ? j0 : i0;
-      const int b = swapped ? i0 : j0;
+      // Selected without a branch, for the same reason.
+      const int swapMask = -static_cast<int>(tag[j0] < tag[i0]);
+      const int a = i0 ^ ((i0 ^ j0) & swapMask);
+      const int b = i0 ^ j0 ^ a;
       const bool localA = a < nlocal, localB = b < nlocal;
       // The record lives with a, and with b only where a is not this rank's to update (a
       // ghost); see FixContactHistoryIdem::setOneRecordPerPair.

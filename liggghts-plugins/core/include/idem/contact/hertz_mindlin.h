@@ -195,6 +195,22 @@ enum class TangentialLaw {
 ContactForce hertzHistory(const ContactKinematics& k, const PairParameters& p, const Vec3& shear,
                           double dt, bool updateHistory);
 
+/// The leading doubles of a contact's flat record that the selected law reads and writes:
+/// `history` keeps only its shear displacement (the rest of the record stays zero).
+inline int lawFootprint(TangentialLaw law) {
+  return law == TangentialLaw::History ? 3 : TangentialHistory::kSize;
+}
+
+/// Stores a law's history into the contact's flat record, writing only its footprint (the
+/// rest of a `history` record is zero already; not touching it spares a cache line).
+inline void storeHistory(TangentialLaw law, const TangentialHistory& history, double* record) {
+  if (law == TangentialLaw::History) {
+    for (int d = 0; d < 3; ++d) record[d] = history.springForce[d];
+  } else {
+    history.toArray(record);
+  }
+}
+
 /// One step of the selected law from the contact's flat record (TangentialHistory::kSize
 /// doubles): the single call of the force loops. With updateHistory false (a run's setup)
 /// neither law advances its history.

@@ -86,7 +86,7 @@ inline ContactForce contactStep(TangentialLaw law, TwistingModel twisting, const
                                 double patchArea, const PairParameters& p, double* record, double dt,
                                 bool updateHistory, double& moment) {
   ContactForce result = contactLaw(law, k, p, record, dt, updateHistory);
-  result.history.toArray(record);
+  storeHistory(law, result.history, record);
   moment = 0.0;
   if (twisting == TwistingModel::Patch) {
     double& theta = record[TangentialHistory::kSize];
