@@ -14,7 +14,7 @@ namespace idem::narrowphase {
 namespace {
 constexpr std::uint64_t kIndexBase = SeparationCache::kMaxIndex + 1;  // 2^13
 constexpr std::uint64_t kPairBase = kIndexBase * kIndexBase;          // 2^26
-bool packable(int index) { return index >= 0 && index <= SeparationCache::kMaxIndex; }
+bool packable(int index) { return static_cast<unsigned>(index) <= SeparationCache::kMaxIndex; }
 // through the signed type: one instruction each way on x86-64 (the words are below 2^53)
 double toDouble(std::uint64_t word) { return static_cast<double>(static_cast<std::int64_t>(word)); }
 }  // namespace
@@ -24,11 +24,20 @@ void SeparationCache::toArray(double* out) const {
   out[0] = keep ? direction.x() : 0.0;
   out[1] = keep ? direction.y() : 0.0;
   out[2] = keep ? direction.z() : 0.0;
+  // Over all four slots with the unused ones masked: the simplex's size is data (separated
+  // pairs keep smaller ones), and a loop to it would mispredict its exit.
   int size = simplexSize;
-  for (int k = 0; k < size; ++k)
-    if (!packable(simplex[k][0]) || !packable(simplex[k][1])) size = 0;
-  std::uint64_t pairs[4] = {0, 0, 0, 0};
-  for (int k = 0; k < size; ++k) pairs[k] = simplex[k][0] + kIndexBase * simplex[k][1];
+  bool packed = true;
+  std::uint64_t pairs[4];
+  for (int k = 0; k < 4; ++k) {
+    const bool used = k < size;
+    packed &= (!used) | (packable(simplex[k][0]) & packable(simplex[k][1]));
+    pairs[k] = used ? simplex[k][0] + kIndexBase * simplex[k][1] : 0;
+  }
+  if (!packed) {
+    size = 0;
+    pairs[0] = pairs[1] = pairs[2] = pairs[3] = 0;
+  }
   const std::uint64_t hints = (packable(hintI) ? hintI : 0) + kIndexBase * (packable(hintJ) ? hintJ : 0);
   out[3] = toDouble(hints + kPairBase * static_cast<std::uint64_t>(size));
   out[4] = toDouble(pairs[0] + kPairBase * pairs[1]);
