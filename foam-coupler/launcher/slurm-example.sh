@@ -9,6 +9,13 @@
 set -euo pipefail
 CASE="${CASE:-$SLURM_SUBMIT_DIR/suffusion-paper}"   # on a file system every node sees
 NP_DEM="${NP_DEM:-48}"; NP_CFD="${NP_CFD:-16}"
+# idem-run passes --oversubscribe to mpirun (for one machine without an allocation), so inside an
+# allocation too small for both programs mpirun would not refuse: it would wrap the ranks over
+# the allocated slots again. Refuse here instead.
+if [ -n "${SLURM_NTASKS:-}" ] && [ $((NP_DEM + NP_CFD)) -gt "$SLURM_NTASKS" ]; then
+    echo "slurm-example.sh: NP_DEM + NP_CFD = $NP_DEM + $NP_CFD ranks, but the allocation has $SLURM_NTASKS tasks (sbatch --ntasks)" >&2
+    exit 2
+fi
 RESUME=""
 if ls "$CASE/checkpoints" 2>/dev/null | grep -q '^ckpt\.'; then RESUME=--resume; fi
 exec idem-run -q -t mpi -n "$NP_DEM" -m "$NP_CFD" --checkpoint-every 0.05 $RESUME "$CASE"
