@@ -5,7 +5,8 @@
 # README.md). About 1.5 minutes on the loaded 2-core machine. Writes OUT (default /tmp/idem-slurm-local:
 # the case copies, logs, job outputs) and results/ next to this script (summary.md, the job
 # outputs, the cmp lines). Starts the Slurm daemons (setup-slurm.sh start) and stops them at the
-# end (KEEP_SLURM=1 leaves them running).
+# end (KEEP_SLURM=1 leaves them running). idem-run is the one on PATH (the installed one; put
+# foam-coupler/launcher first on PATH to try the worktree's before it is installed).
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
@@ -21,7 +22,7 @@ check() { if "$@"; then return 0; fi; FAIL=1; return 1; }
 
 bash "$here/setup-slurm.sh" start || exit 1
 [ "${KEEP_SLURM:-0}" = 1 ] || trap 'bash "$here/setup-slurm.sh" stop' EXIT
-rm -rf "$OUT" "$RES"; mkdir -p "$OUT" "$RES"
+rm -rf "$OUT" "$RES"/summary.md "$RES"/job-*.out; mkdir -p "$OUT" "$RES"
 fresh() { rm -rf "$OUT/$1"; cp -r "$CASE_SRC" "$OUT/$1"; }
 jobinfo() {  # JOBID: state, exit code, run time (slurmctld keeps them MinJobAge = 300 s)
     scontrol show job "$1" | tr ' ' '\n' | grep -E '^(JobId|JobState|ExitCode|RunTime|NumNodes|NumTasks|NodeList)=' | paste -sd' '
