@@ -33,6 +33,19 @@ ckpt_problem() {  # ckpt_problem CKPT: why it is not a complete checkpoint ("" i
 
 checkpoints_newest_first() { ls -d "$CKPT_DIR"/ckpt.* 2>/dev/null | sort -r; }
 
+newest_complete_checkpoint() {
+    local c
+    for c in $(checkpoints_newest_first); do [ -z "$(ckpt_problem "$c")" ] && { echo "$c"; return; }; done
+}
+
+remove_incomplete_checkpoints() {  # when none is complete: they can never be resumed from
+    local c
+    for c in $(checkpoints_newest_first); do
+        say "removing checkpoint $(basename "$c") of an earlier run: incomplete, $(ckpt_problem "$c")"
+        rm -rf "$c"
+    done
+}
+
 prune_checkpoints() {  # keeps the KEEP newest complete checkpoints and anything newer
     local kept=0 c
     for c in $(checkpoints_newest_first); do
@@ -54,6 +67,9 @@ ckpt_fail() { echo "idem-run: $*" >&2; exit 2; }
 plan_checkpoints() {
     CKPT_DIR="${CKPT_DIR:-$CASE/checkpoints}"
     [[ "$CKPT_DIR" = /* ]] || CKPT_DIR="$PWD/$CKPT_DIR"
+    if [ "$RESUME" = auto ]; then  # --resume-or-start
+        if [ -n "$(newest_complete_checkpoint)" ]; then RESUME=1; else RESUME=0; fi
+    fi
     DT_CFD="$(cd "$CFD" && foamDictionary -entry deltaT -value system/controlDict 2>/dev/null)"
     if [ -n "$CKPT_EVERY" ]; then
         local n
@@ -62,7 +78,9 @@ plan_checkpoints() {
             printf "%d", t / dt + 0.5 }')" || ckpt_fail "--checkpoint-every needs a positive time in seconds, got '$CKPT_EVERY'"
         [ "$n" -ge 1 ] || ckpt_fail "--checkpoint-every $CKPT_EVERY is shorter than the CFD time step $DT_CFD s"
         if [ "$RESUME" = 0 ] && [ -n "$(checkpoints_newest_first)" ]; then
-            ckpt_fail "$CKPT_DIR holds checkpoints of an earlier run: resume it with --resume, or remove them (rm -r $CKPT_DIR/ckpt.*)"
+            [ -z "$(newest_complete_checkpoint)" ] ||
+                ckpt_fail "$CKPT_DIR holds checkpoints of an earlier run: resume it with --resume, or remove them (rm -r $CKPT_DIR/ckpt.*)"
+            remove_incomplete_checkpoints  # nothing to resume from: a run killed before its first was complete
         fi
         mkdir -p "$CKPT_DIR" || ckpt_fail "cannot create the checkpoint directory $CKPT_DIR"
         export IDEM_CHECKPOINT_EVERY="$n" IDEM_CHECKPOINT_DIR="$CKPT_DIR"

@@ -16,6 +16,5 @@ if [ -n "${SLURM_NTASKS:-}" ] && [ $((NP_DEM + NP_CFD)) -gt "$SLURM_NTASKS" ]; t
     echo "slurm-example.sh: NP_DEM + NP_CFD = $NP_DEM + $NP_CFD ranks, but the allocation has $SLURM_NTASKS tasks (sbatch --ntasks)" >&2
     exit 2
 fi
-RESUME=""
-if ls "$CASE/checkpoints" 2>/dev/null | grep -q '^ckpt\.'; then RESUME=--resume; fi
-exec idem-run -q -t mpi -n "$NP_DEM" -m "$NP_CFD" --checkpoint-every 0.05 $RESUME "$CASE"
+# the first job starts the run, every later one resumes from the newest complete checkpoint
+exec idem-run -q -t mpi -n "$NP_DEM" -m "$NP_CFD" --checkpoint-every 0.05 --resume-or-start "$CASE"

@@ -14,6 +14,9 @@
 #   C. bad options stop with exit 2 and a message: --resume without checkpoints, with another
 #      case's checkpoints, with another CFD rank count; a fresh run over existing checkpoints;
 #      --checkpoint-every not a time; a DEM input that does not read the checkpoint.
+#   D. --resume-or-start resumes when a complete checkpoint exists (and ends identical), and over
+#      only an incomplete one (a kill while the first was written) removes it, says so, and
+#      starts afresh (identical to the uninterrupted run).
 # The same on several MPI ranks: tests/integration/coupled_checkpoint_ranks.
 source "$(dirname "$0")/../coupled_lib/common.sh"
 source "$(dirname "$0")/../coupled_lib/checkpoint.sh"
@@ -107,5 +110,20 @@ if [ "$rc" != 0 ] && grep -q "got no coupling state from a restart file" <<< "$o
 else bad "C: a DEM input that does not read the checkpoint: exit $rc"; tail -n 8 <<< "$out"; fi
 echo "A-C took $(( $(date +%s) - T0 )) s"
 
+# --- D. --resume-or-start: one command for every job of a batch chain -------------------------
+if bash "$IDEM_RUN" -q -c 0.05 --keep 3 --resume-or-start "$c" > "$SCRATCH/auto_resume.log" 2>&1 &&
+    grep -q "resuming from ckpt" "$SCRATCH/auto_resume.log"; then
+    ok "D: with complete checkpoints it resumes: $(grep -m1 'resuming from' "$SCRATCH/auto_resume.log" | sed 's/^\[idem-run\] //')"
+    same_series "$ref" "$c" "D (resumed)"
+else bad "D: --resume-or-start did not resume"; tail -n 20 "$SCRATCH/auto_resume.log"; fi
+fresh="$SCRATCH/fresh"; cp -r "$SRC/cases/settling-sphere" "$fresh"
+mkdir -p "$fresh/checkpoints/ckpt.0000000050/dem.tmp"  # a run killed while writing its first checkpoint
+if bash "$IDEM_RUN" -q -c 0.05 --resume-or-start "$fresh" > "$SCRATCH/auto_start.log" 2>&1 &&
+    grep -q "removing checkpoint ckpt.0000000050 of an earlier run: incomplete" "$SCRATCH/auto_start.log"; then
+    ok "D: with only an incomplete checkpoint it starts afresh: $(grep -m1 'removing checkpoint' "$SCRATCH/auto_start.log" | sed 's/^\[idem-run\] //')"
+    same_series "$ref" "$fresh" "D (started)"
+else bad "D: --resume-or-start over an incomplete checkpoint did not start afresh"; tail -n 20 "$SCRATCH/auto_start.log"; fi
+echo "A-D took $(( $(date +%s) - T0 )) s"
+
 [ "$fails" = 0 ] || { echo "FAIL: $fails check(s) failed"; exit 1; }
-echo "PASS: coupled runs resumed from checkpoints end as the uninterrupted runs; incomplete checkpoints skipped; bad options refused"
+echo "PASS: coupled runs resumed from checkpoints end as the uninterrupted runs; incomplete checkpoints skipped; bad options refused; --resume-or-start resumes or starts"
