@@ -4,6 +4,8 @@
 
 #include "exchangeLink.H"
 
+#include "idem/exchange/checkpoint.h"
+
 #include <chrono>
 #include <cstdlib>
 #include <thread>
@@ -19,7 +21,8 @@ Foam::idem::exchangeLink::exchangeLink(const dictionary& coeffs, const Time& run
     attachTimeout_(coeffs.lookupOrDefault<scalar>("attachTimeout", 60)),
     finished_(false),
     exchanges_(0),
-    lastDemTime_(0)
+    lastDemTime_(0),
+    resumed_(false)
 {
     const word transport(coeffs.lookupOrDefault<word>("transport", word::null));
     try
@@ -36,6 +39,14 @@ Foam::idem::exchangeLink::exchangeLink(const dictionary& coeffs, const Time& run
                  : "'transport " + std::string(transport) + "'"
                ).c_str()
             << ": " << e.what() << exit(FatalIOError);
+    }
+    try
+    {
+        resumed_ = ex::resumeExchangeFromEnvironment() >= 0;
+    }
+    catch (const ex::ExchangeError& e)
+    {
+        FatalErrorInFunction << "iDEM: " << e.what() << exit(FatalError);
     }
     if (!(stallTimeout_ > 0) || !(attachTimeout_ > 0))
     {

@@ -53,6 +53,8 @@ class exchangeLink
     //- Exchanges so far, and the DEM time of the latest
     label exchanges_;
     scalar lastDemTime_;
+    //- idem-run --resume (IDEM_RESUME_EXCHANGE): the coupled run continues a checkpoint
+    bool resumed_;
 
     //- Waits (bounded by attachTimeout) for the DEM side's offer
     ::idem::exchange::FieldSet awaitOffer(const ::idem::exchange::FieldSet& needed) const;
@@ -93,6 +95,10 @@ public:
 
     //- Exchanges so far (1 at the first)
     label exchanges() const { return exchanges_; }
+
+    //- Is this the first exchange of the coupled run? Not after a resume: the first
+    //  exchange of a resumed run continues the sequence of the run checkpointed.
+    bool firstOfCoupledRun() const { return exchanges_ == 1 && !resumed_; }
 
     ::idem::exchange::ExchangeChannel& channel() { return *channel_; }
 

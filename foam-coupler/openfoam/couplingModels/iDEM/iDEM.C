@@ -251,11 +251,13 @@ Foam::label Foam::idem::couplingModels::iDEM::placeParticles
     (
         placement_.volumes(), placement_.first(), placement_.weights(), n
     );
-    if (link_.exchanges() == 1)
+    if (link_.firstOfCoupledRun())
     {
         // The first DEM data are those of the start time: the particles were there at
         // t0 already, so the old time level gets the same n (else ddt(n) of eq. 1 would
-        // see the whole bed appear within one step and push the fluid out of it).
+        // see the whole bed appear within one step and push the fluid out of it). A
+        // resumed run keeps the old level it read (the checkpoint's n): ddt(n) as in the
+        // run checkpointed.
         n.oldTime().primitiveFieldRef() = n.primitiveField();
         n.oldTime().correctBoundaryConditions();
     }
