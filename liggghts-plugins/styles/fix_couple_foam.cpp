@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -146,6 +147,11 @@ FixCoupleFoam::FixCoupleFoam(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg,
   } catch (const ex::ExchangeError& e) {
     fail(e.what());
   }
+  // A checkpointed run rebuilds its neighbour lists at each checkpoint step (as LIGGGHTS does
+  // at a `restart` step): the resumed run's setup builds them from the same positions, so both
+  // sum each atom's contact forces in the same order from there on.
+  if (checkpoint_.active()) force_reneighbor = 1;
+  next_reneighbor = -1;
   restart_global = 1;
   restart_peratom = 1;
   atom->add_callback(1);
@@ -177,7 +183,8 @@ FixCoupleFoam::~FixCoupleFoam() {
 }
 
 int FixCoupleFoam::setmask() {
-  return FixConst::POST_FORCE | (checkpoint_.active() ? FixConst::END_OF_STEP : 0);
+  return FixConst::POST_FORCE |
+         (checkpoint_.active() ? FixConst::END_OF_STEP | FixConst::PRE_EXCHANGE : 0);
 }
 
 void FixCoupleFoam::init() {
@@ -247,8 +254,10 @@ void FixCoupleFoam::setup(int vflag) {
     update->atimestep = static_cast<bigint>(restoredClock_[1]);
     applyRestoredForces();  // the next step is the exchange the checkpoint was written before
     restored_ = false;
+    scheduleCheckpointRebuild();
     return;
   }
+  scheduleCheckpointRebuild();
   post_force(vflag);
 }
 
@@ -489,10 +498,39 @@ double FixCoupleFoam::memory_usage() {
 
 void FixCoupleFoam::end_of_step() {
   if (!coupled_ || lastExchange_ < 0) return;
-  const bigint next = update->ntimestep + 1 - firstStep_;
-  if (next % every_ != 0) return;
-  const long k = static_cast<long>(next / every_);
-  if (checkpoint_.dueBefore(k)) writeCheckpoint(k);
+  const bigint step = update->ntimestep;
+  if (step == next_reneighbor) scheduleCheckpointRebuild();  // this step rebuilt the lists
+  if (writesCheckpoint(step)) writeCheckpoint(static_cast<long>((step + 1 - firstStep_) / every_));
+}
+
+// Is `step` the DEM step that writes a checkpoint (the step before exchange k, k due)?
+bool FixCoupleFoam::writesCheckpoint(bigint step) const {
+  const bigint next = step + 1 - firstStep_;
+  return next % every_ == 0 && checkpoint_.dueBefore(static_cast<long>(next / every_));
+}
+
+// Neighbour lists at checkpoints: the step that writes checkpoint k rebuilds them (and sorts the
+// atoms: pre_exchange), because a resumed run's setup does both there; the next step rebuilds
+// them too, because a fix defined again after read_restart may rebuild them there in the resumed
+// run (LIGGGHTS's fix insert once its insertion is over: it keeps the constructor's first
+// insertion step, the next one). Neighbor::decide checks next_reneighbor.
+void FixCoupleFoam::scheduleCheckpointRebuild() {
+  if (!checkpoint_.active()) return;
+  const bigint now = update->ntimestep;
+  if (writesCheckpoint(now)) {
+    next_reneighbor = now + 1;
+    return;
+  }
+  const bigint done = (now + 1 - firstStep_) / every_;  // exchanges before the next step
+  const bigint k = (done / checkpoint_.every + 1) * checkpoint_.every;
+  next_reneighbor = firstStep_ + k * every_ - 1;
+}
+
+// The rebuild of a checkpoint's step sorts the atoms if LIGGGHTS sorts them: a resumed run's
+// setup sorts them at that step (a second sort of sorted atoms changes nothing), and both count
+// the next sort from there.
+void FixCoupleFoam::pre_exchange() {
+  if (atom->sortfreq > 0 && writesCheckpoint(update->ntimestep)) atom->nextsort = update->ntimestep;
 }
 
 // Checkpoint k: the DEM state after the step before exchange k, as a LIGGGHTS restart file

@@ -42,6 +42,7 @@ class FixCoupleFoam : public Fix {
   void post_run() override;
   void post_force(int) override;
   void end_of_step() override;
+  void pre_exchange() override;
   double compute_vector(int) override;
   double memory_usage() override;
   // the coupling state a restart file (and so a checkpoint) carries: global, where the run
@@ -65,6 +66,8 @@ class FixCoupleFoam : public Fix {
   bool forceFixAfterThis() const;
   void checkResume() const;
   void writeCheckpoint(long exchange);
+  bool writesCheckpoint(bigint step) const;
+  void scheduleCheckpointRebuild();
   void writeShapes();
   [[noreturn]] void stop(const std::string& why);
 
