@@ -17,13 +17,7 @@ for np in "2 2"; do
     run_coupled "$ref" -n "$nd" -m "$nc"
     c="$SCRATCH/bed_$r"; cp -r "$SRC/cases/packed-bed" "$c"
     t_kill="$(kill_after "$c" 50 "$SCRATCH/killed_$r.log" -n "$nd" -m "$nc" -c 0.025)"
-    if bash "$IDEM_RUN" -q -n "$nd" -m "$nc" -c 0.025 --resume "$c" > "$SCRATCH/resumed_$r.log" 2>&1; then
-        t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$SCRATCH/resumed_$r.log")"
-        if awk -v a="$t_kill" -v b="$t_res" 'BEGIN {exit !(a != "none" && b != "" && a - b <= 0.025 + 0.001 + 1e-9 && b <= a)}'; then
-            ok "$what: killed at CFD time $t_kill s, resumed from $t_res s (interval 0.025 s)"
-        else bad "$what: killed at CFD time $t_kill s, resumed from '$t_res' s (interval 0.025 s)"; fi
-        same_series "$ref" "$c" "$what"
-    else bad "$what: the resumed run failed"; tail -n 20 "$SCRATCH/resumed_$r.log"; fi
+    resume_checked "$ref" "$c" "$SCRATCH/resumed_$r.log" "$t_kill" 0.025 "$what" -n "$nd" -m "$nc" -c 0.025
     echo "$what: $(( $(date +%s) - T0 )) s so far"
 done
 [ "$fails" = 0 ] || { echo "FAIL: $fails check(s) failed"; exit 1; }

@@ -29,6 +29,26 @@ kill_after() {
     echo "${t:-none}"
 }
 
+# resumed_within LOG T_KILL INTERVAL WHAT: the resumed run (idem-run's output in LOG) started at
+# most one interval (+ one CFD step of 1e-3 s) before the CFD time T_KILL the killed run reached
+resumed_within() {
+    local t_res; t_res="$(sed -n 's/.*resuming from ckpt\.[0-9]*: coupling time \([^ ]*\) s.*/\1/p' "$1")"
+    if awk -v a="$2" -v b="$t_res" -v i="$3" 'BEGIN {exit !(a != "none" && b != "" && a - b <= i + 0.001 + 1e-9 && b <= a + 1e-9)}'; then
+        ok "$4: killed at CFD time $2 s, resumed from $t_res s (interval $3 s)"
+    else bad "$4: killed at CFD time $2 s, resumed from '$t_res' s (interval $3 s)"; fi
+}
+
+# resume_checked REF CASE LOG T_KILL INTERVAL WHAT [idem-run options]: resumes CASE (idem-run's
+# output in LOG), checks where it resumed (resumed_within) and that its coupling series is REF's
+# (same_series); returns 1 if the resumed run failed
+resume_checked() {
+    local ref="$1" c="$2" log="$3" t_kill="$4" interval="$5" what="$6"; shift 6
+    if bash "$IDEM_RUN" -q "$@" --resume "$c" > "$log" 2>&1; then
+        resumed_within "$log" "$t_kill" "$interval" "$what"
+        same_series "$ref" "$c" "$what"
+    else bad "$what: the resumed run failed"; tail -n 20 "$log"; return 1; fi
+}
+
 # same_series REF CASE WHAT: coupling.csv identical as text
 same_series() {
     if cmp -s "$1/cfd/postProcessing/iDEM/coupling.csv" "$2/cfd/postProcessing/iDEM/coupling.csv"; then
