@@ -4,7 +4,9 @@
 # mu = 0.5, walls of the same law) collapsing onto the floor of the packed bed's column
 # (cases/packed-bed/cfd, semi-implicit drag, 2 CFD ranks side by side in x like the 2 DEM
 # ranks), 0.15 s. Checkpoints every 0.025 s; killed with SIGKILL (idem-run and every process
-# below it) after the checkpoint at 0.05 s, while the grains collide, and resumed. Independent
+# below it) once the checkpoint at 0.025 s is complete (the kill lands later on a loaded
+# machine: 0.04-0.13 s seen), while the grains collide, and resumed from the newest complete
+# checkpoint. Independent
 # expectation: the same run, uninterrupted, with the same checkpoints (a checkpointed run
 # rebuilds its neighbour lists at checkpoint steps: docs/idem-run.md). Checks, on 1 + 1 ranks
 # over shared memory and on 2 + 2 over MPI messages (-t mpi; 2 + 2 over shm passed as well, left
@@ -36,10 +38,12 @@ for run in "1 1 shm" "2 2 mpi"; do
     c="$SCRATCH/grains_${r}_$tr"
     for attempt in 1 2; do  # once more if the kill came only after the end (a loaded machine)
         rm -rf "$c"; make_case "$c"
-        t_kill="$(kill_after "$c" 50 "$SCRATCH/killed_${r}_$tr.log" -t "$tr" -n "$nd" -m "$nc" -c 0.025)"
+        t_kill="$(kill_after "$c" 25 "$SCRATCH/killed_${r}_$tr.log" -t "$tr" -n "$nd" -m "$nc" -c 0.025)"
         awk -v t="$t_kill" 'BEGIN {exit !(t != "none" && t < 0.15)}' && break
         echo "attempt $attempt: the run had ended (t = $t_kill s) when it was killed"
     done
+    # a resume from the end would compare nothing
+    awk -v t="$t_kill" 'BEGIN {exit !(t != "none" && t < 0.15)}' || bad "$what: the run could not be killed before its end"
     resume_checked "$ref" "$c" "$SCRATCH/resumed_${r}_$tr.log" "$t_kill" 0.025 "$what" \
         -t "$tr" -n "$nd" -m "$nc" -c 0.025 && same_grains "$ref" "$c" "$what"
     echo "$what: $(( $(date +%s) - T0 )) s so far"
