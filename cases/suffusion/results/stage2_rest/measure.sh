@@ -6,7 +6,9 @@
 # its point moves per step).
 #   bash measure.sh OUTDIR SHAPE AR [NAME VALUE ...]     e.g. bash measure.sh /tmp/m polyhedron 1.0 TCONS 0.4 STOL 0
 # Stage 1 runs unless OUTDIR/stage1.restart exists (then only stage 2 runs again from it).
-# Environment: LIGGGHTS_IDEM (default liggghts-idem from PATH), PROBE (0).
+# Environment: LIGGGHTS_IDEM (default liggghts-idem from PATH), PROBE (0), ENERGY (0; N: after
+# stage 2, N steps with e = 1 and mu = 0, every step's atoms and contacts dumped and the pair
+# contacts' energy balance analysed by energy_probe.py).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 out="$1" shape="$2" ar="$3"; shift 3
@@ -14,9 +16,9 @@ exe="${LIGGGHTS_IDEM:-liggghts-idem}"
 mkdir -p "$out"; out="$(cd "$out" && pwd)"
 dem="$out/dem"; rm -rf "$dem"; cp -r "$here/../../dem" "$dem"
 # the instrumentation: per chunk, f_meas = (ke, mean |v| of the coarse grains, their mean v_z)
-/usr/bin/python3 - "$dem" "${PROBE:-0}" <<'PY'
+/usr/bin/python3 - "$dem" "${PROBE:-0}" "${ENERGY:-0}" <<'PY'
 import sys
-dem, probe = sys.argv[1], sys.argv[2] == "1"
+dem, probe, energy = sys.argv[1], sys.argv[2] == "1", int(sys.argv[3])
 p = dem + "/servo_chunks.lmp"; s = open(p).read()
 line = 'print "${SERVOSTAGE},${tNow},${zPlate},${fNow},${FS},${phase}" append ${OUT}/servo.csv screen no'
 assert line in s
@@ -32,6 +34,20 @@ if probe:
     anchor = 'if "${ISPOLY} == 1" then "unfix skelvtk"\n'
     cols = " ".join("c_contacts[%d]" % k for k in range(1, 13))
     s = s.replace(anchor, anchor + "dump dp all local 1 ${OUT}/probe.contacts " + cols + "\nrun 40 post no\nundump dp\n")
+    open(p, "w").write(s)
+if energy:
+    p = dem + "/stage2.lmp"; s = open(p).read()
+    anchor = 'if "${ISPOLY} == 1" then "unfix skelvtk"\n'
+    cols = " ".join("c_contacts[%d]" % k for k in range(1, 13))
+    acols = "id mass x y z vx vy vz f_shapes[2] f_shapes[3] f_shapes[4] f_shapes[5] f_shapes[6]"
+    s = s.replace(anchor, anchor +
+                  "fix m3 all property/global coefficientRestitution peratomtypepair 2 1 1 1 1\n"
+                  "fix m4 all property/global coefficientFriction peratomtypepair 2 0 0 0 0\n"
+                  "dump de all custom 1 ${OUT}/energy.atoms " + acols + "\n"
+                  'dump_modify de format "%d' + " %.17g" * 12 + '"\n'
+                  "dump dc all local 1 ${OUT}/energy.contacts " + cols + "\n"
+                  'dump_modify dc format "' + " ".join(["%.17g"] * 12) + '"\n'
+                  "run %d post no\nundump de\nundump dc\n" % energy)
     open(p, "w").write(s)
 PY
 {
@@ -50,3 +66,4 @@ rm -f servo_meas.csv
 grep -h "^STAGE" screen.stage1 screen.stage2 || true
 echo "stage,time,z_plate,force,target,phase,v_plate,ke,mean_speed,mean_vz" > servo_meas.header
 [[ "${PROBE:-0}" != 1 ]] || /usr/bin/python3 "$here/probe.py" probe.contacts
+[[ "${ENERGY:-0}" == 0 ]] || /usr/bin/python3 "$here/energy_probe.py" energy.atoms energy.contacts
