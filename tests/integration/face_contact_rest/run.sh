@@ -38,6 +38,9 @@ run 1 box "${box[@]}"
 run 1 box_section "${box[@]}" POINT=section
 run 2 box_np2 "${box[@]}"
 run 1 grain "${grain[@]}"
+run 1 box_corners "${box[@]}" POINT=corners
+run 2 box_corners_np2 "${box[@]}" POINT=corners
+run 1 grain_corners "${grain[@]}" POINT=corners
 /usr/bin/python3 - <<'PY'
 import numpy as np
 fails = 0
@@ -65,6 +68,14 @@ print(f"info 25-corner grain (10 deg, mu 0.3) on the plate grain: moves {s:.2e} 
 a, b = motion("box"), motion("box_np2")
 check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
       f"box: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
+s, v = shift(motion("box_corners"))
+check(s < 1e-8, f"contact_point corners: the box moves {s:.2e} m from t = 0.5 to 1.0 s (at rest: < 1e-8 m)")
+a, b = motion("box_corners"), motion("box_corners_np2")
+check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
+      f"contact_point corners: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
+s, v = shift(motion("grain_corners"))
+print(f"info contact_point corners: the 25-corner grain moves {s:.2e} m from t = 0.5 to 1.0 s "
+      f"(max |v_x| {v:.1e} m/s; measured, not checked)")
 print("face_contact_rest: " + ("all checks passed" if fails == 0 else f"{fails} check(s) failed"))
 raise SystemExit(1 if fails else 0)
 PY
