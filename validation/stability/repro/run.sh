@@ -5,6 +5,7 @@
 # detection fast changed it by -12.3 % (AR 0.2) and +2.7 % (AR 1); after it, -0.84 % and +0.07 %.
 # Prints the kinetic energy (c_ke + f_shapes[1]) before and after, detection fast and exact, AR 0.2 and 1.
 # Usage: bash validation/stability/repro/run.sh   (about 5 s; writes into a temporary directory)
+# POINT=depth_weighted bash ... : the same with `contact_point depth_weighted` (default section).
 here="$(cd "$(dirname "$0")" && pwd)"; w="$(mktemp -d)"; trap 'rm -rf "$w"' EXIT
 cp "$here"/pair.scene "$here"/pair1.scene "$w"/; cd "$w"
 # collide TAG AR SCENE BOX SKIN NRUN_0.01 NRUN_0.05: the collision at 0.01 and 0.05 T_R, both methods
@@ -18,7 +19,7 @@ collide() {
         -var SHAPE1 "random corners 25 aspectratio $ar seed 10007" -var SHAPE2 "random corners 25 aspectratio $ar seed 10007" \
         -var E 1e7 -var DT $dt -var NRUN $n -var NOUT $n -var BX $box -var BY $box -var BZ $box -var ZLO -$half \
         -var ZFLOOR 0 -var M $half -var SKIN $skin -var SCENE $scene -var OUT ${tag}_${det}_$frac -var DET $det \
-        -var OSEED 15485863 > ${tag}_${det}_$frac.log 2>&1
+        -var OSEED 15485863 -var POINT "${POINT:-section}" > ${tag}_${det}_$frac.log 2>&1
       awk -v t="$det $frac T_R" '$1 ~ /^[0-9]+$/ && NF == 4 { e = $3 + $4; if (!s) s = e; l = e } END { printf "%-18s E_start %.6e J  E_end %.6e J  change %+.3f %%\n", t, s, l, 100 * (l / s - 1) }' ${tag}_${det}_$frac.log
     done
   done
