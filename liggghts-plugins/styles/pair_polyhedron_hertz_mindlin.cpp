@@ -26,13 +26,9 @@ int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
       narrowPhase_.fast.facePoint = np::FacePoint::SectionCentroid;
     else if (!strcmp(value, "depth_weighted"))
       narrowPhase_.fast.facePoint = np::FacePoint::DepthWeighted;
-    else if (!strcmp(value, "gradient"))
-      narrowPhase_.fast.facePoint = np::FacePoint::Gradient;
-    else if (!strcmp(value, "corners"))
-      narrowPhase_.fast.facePoint = np::FacePoint::Corners;
     else
       error->all(FLERR, (std::string("pair polyhedron/hertz/mindlin: contact_point '") + value +
-                         "' is not accepted; use section, depth_weighted or corners").c_str());
+                         "' is not accepted; use section or depth_weighted").c_str());
     return 2;
   }
   if (strcmp(arg[iarg], "detection")) return 0;
@@ -48,7 +44,7 @@ int PairPolyhedronHertzMindlin::parseKeyword(int narg, char** arg, int iarg) {
 
 const char* PairPolyhedronHertzMindlin::keywordList() const {
   static const std::string list =
-      std::string("detection fast|exact, contact_point section|depth_weighted|corners, ") +
+      std::string("detection fast|exact, contact_point section|depth_weighted, ") +
       idem::liggghts::HertzMindlinOptions::keywordList();
   return list.c_str();
 }

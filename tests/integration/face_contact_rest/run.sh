@@ -12,7 +12,9 @@
 # mu = 0.3 (friction angle 16.7 deg), which rests on an edge and still creeps by a few um (it
 # slid 49 um before): its contact flips between edge-face (the cap centroid) and vertex-face
 # (the vertex, the witness line of the depth's gradient), a jump the cap centroid does not
-# remove (docs/pair_polyhedron_hertz_mindlin.md, Restrictions). The scene:
+# remove (docs/pair_polyhedron_hertz_mindlin.md, Restrictions). With `detection exact` (the
+# overlap volume's centroid and area-weighted normal, continuous whatever the features) the box
+# rests too, the same on 1 and 2 ranks; the grain is measured. The scene:
 # ../twisting_friction/in.spin.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -38,9 +40,9 @@ run 1 box "${box[@]}"
 run 1 box_section "${box[@]}" POINT=section
 run 2 box_np2 "${box[@]}"
 run 1 grain "${grain[@]}"
-run 1 box_corners "${box[@]}" POINT=corners
-run 2 box_corners_np2 "${box[@]}" POINT=corners
-run 1 grain_corners "${grain[@]}" POINT=corners
+run 1 box_exact "${box[@]}" DET=exact
+run 2 box_exact_np2 "${box[@]}" DET=exact
+run 1 grain_exact "${grain[@]}" DET=exact
 /usr/bin/python3 - <<'PY'
 import numpy as np
 fails = 0
@@ -68,13 +70,13 @@ print(f"info 25-corner grain (10 deg, mu 0.3) on the plate grain: moves {s:.2e} 
 a, b = motion("box"), motion("box_np2")
 check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
       f"box: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
-s, v = shift(motion("box_corners"))
-check(s < 1e-8, f"contact_point corners: the box moves {s:.2e} m from t = 0.5 to 1.0 s (at rest: < 1e-8 m)")
-a, b = motion("box_corners"), motion("box_corners_np2")
+s, v = shift(motion("box_exact"))
+check(s < 1e-8, f"detection exact: the box moves {s:.2e} m from t = 0.5 to 1.0 s (at rest: < 1e-8 m)")
+a, b = motion("box_exact"), motion("box_exact_np2")
 check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
-      f"contact_point corners: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
-s, v = shift(motion("grain_corners"))
-print(f"info contact_point corners: the 25-corner grain moves {s:.2e} m from t = 0.5 to 1.0 s "
+      f"detection exact: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
+s, v = shift(motion("grain_exact"))
+print(f"info detection exact: the 25-corner grain moves {s:.2e} m from t = 0.5 to 1.0 s "
       f"(max |v_x| {v:.1e} m/s; measured, not checked)")
 print("face_contact_rest: " + ("all checks passed" if fails == 0 else f"{fails} check(s) failed"))
 raise SystemExit(1 if fails else 0)

@@ -34,7 +34,7 @@ expect_error badprimitive in.badprimitive "fix wall/hertz/mindlin: unknown wall 
 expect_error badvalue in.badvalue "restitutionMapping 'linear' is not accepted; use tsuji or exact"
 expect_error badtangential in.badtangential "pair hertz/mindlin: tangential 'linear_spring' is not accepted; use mindlin_deresiewicz or history"
 expect_error badtwisting in.badtwisting "pair polyhedron/hertz/mindlin: twisting_friction 'rolling' is not accepted; use off or patch"
-expect_error badcontactpoint in.badcontactpoint "pair polyhedron/hertz/mindlin: contact_point 'wobbly' is not accepted; use section, depth_weighted or corners"
+expect_error badcontactpoint in.badcontactpoint "pair polyhedron/hertz/mindlin: contact_point 'wobbly' is not accepted; use section or depth_weighted"
 expect_error baddashpot in.baddashpot "fix wall/polyhedron: dashpot 'each' is not accepted; use effective or corners"
 expect_error dashpotsphere in.dashpotsphere "fix wall/hertz/mindlin: unknown keyword 'dashpot'"
 expect_error badmaterial in.badmaterial "pair hertz/mindlin: atom types 1 and 1: poissonsRatio must lie in (-1, 0.5)"

@@ -3,7 +3,8 @@
 # L (equivalent diameter of the grain [m]), W0 (initial spin about z [rad/s]), MU,
 # FLOOR (wall: fix wall/polyhedron zplane 0; grain: a frozen 4 x 4 x 1 plate of type 2 whose
 # top face is z = 0), TWIST (off|patch), GX (gravity's x component, a tilt: 0 for the spin),
-# Z0 (initial centre height), TEND, NPRINT, OUT. Output: OUT.motion (t x y z vx vz Lx Ly Lz),
+# Z0 (initial centre height), TEND, NPRINT, OUT; POINT (contact_point, default section) and DET
+# (detection, default fast) of the pair. Output: OUT.motion (t x y z vx vz Lx Ly Lz),
 # OUT.q (dump of the grain's orientation quaternion every NPRINT steps).
 atom_style    granular
 atom_modify   map array
@@ -27,7 +28,8 @@ variable dia equal ${L}*${idem_bounding_ratio_1}
 set           atom 1 diameter ${dia} density 2650 omegaz ${W0}
 include       ${dir}/floor_${FLOOR}.in
 variable      POINT index section
-pair_style    polyhedron/hertz/mindlin twisting_friction ${TWIST} contact_point ${POINT}
+variable      DET index fast
+pair_style    polyhedron/hertz/mindlin detection ${DET} twisting_friction ${TWIST} contact_point ${POINT}
 pair_coeff    * *
 fix integr all nve/polyhedron
 variable gz equal -sqrt(9.81*9.81-${GX}*${GX})

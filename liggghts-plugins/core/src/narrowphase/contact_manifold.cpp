@@ -199,31 +199,6 @@ void crossSectionInto(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n
   for (const auto& o : order) loop.push_back(pts[o.second]);
 }
 
-/// FacePoint::Corners: the corner springs of the incident body against the reference face and
-/// of the reference body against the incident body's face most aligned with the normal
-/// (contact_patch.h; the second set matters only when the faces are nearly parallel, e.g. two
-/// faces overlapping in part, and is counted along the reference normal), placed on the
-/// mid-plane of the springs' depth like a wall's (walls.h); false (out untouched) when no corner
-/// is inside either prism.
-bool cornerSprings(const Body& ref, const Mat3& Rref, const std::vector<Vec3>& reference,
-                   const Vec3& refNormal, const Body& inc, const Mat3& Rinc, int incFace,
-                   const Vec3& normal, bool refIsJ, ManifoldPoint& out) {
-  thread_local std::vector<Vec3> incident;
-  faceWorld(inc, Rinc, incFace, incident);
-  const VertexSpringSum a = faceCornerSprings(inc, Rinc, reference, refNormal, normal);
-  const VertexSpringSum b =
-      faceCornerSprings(ref, Rref, incident, Rinc * inc.shape->faceNormals()[incFace], normal);
-  // weights w = d^{3/2} = s^{3/2}: the springs' totals add
-  const double wa = a.effectiveDepth * std::sqrt(a.effectiveDepth);
-  const double wb = b.effectiveDepth * std::sqrt(b.effectiveDepth);
-  if (!(wa + wb > 0.0)) return false;
-  const Vec3 c = (wa * a.loadCentre + wb * b.loadCentre) / (wa + wb);
-  out.overlap = std::cbrt((wa + wb) * (wa + wb));
-  out.normal = refIsJ ? refNormal : Vec3(-refNormal);
-  out.point = c - (refNormal.dot(c - reference[0]) + 0.5 * out.overlap) * refNormal;
-  return true;
-}
-
 }  // namespace
 
 std::vector<Vec3> crossSection(const Body& b, const Mat3& R, const Vec3& p, const Vec3& n,
@@ -254,10 +229,8 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   // of the energy in one elastic collision, validation/stability finding 1). Nothing below is
   // needed then: the overlap polygon is not built (area 0). Edge-edge: the point between
   // the closest points of the two edges (the witness points).
-  if (facePoint == FacePoint::Gradient) return out;
   if (fi.kind != Feature::Face && fj.kind != Feature::Face) return out;
-  const bool vertexContact = fi.kind == Feature::Vertex || fj.kind == Feature::Vertex;
-  if (vertexContact && facePoint != FacePoint::Corners) return out;
+  if (fi.kind == Feature::Vertex || fj.kind == Feature::Vertex) return out;
 
   // Phase 1: reference face = the face feature best aligned with the normal (ties: body j)
   const bool refIsJ =
@@ -270,13 +243,8 @@ ManifoldPoint clippedContactPoint(const Body& i, const Mat3& Ri, const Body& j, 
   const Vec3 refNormal = Rref * ref.shape->faceNormals()[refFace];
   thread_local std::vector<Vec3> reference, overlap;
   faceWorld(ref, Rref, refFace, reference);
-  if (facePoint == FacePoint::Corners &&
-      cornerSprings(ref, Rref, reference, refNormal, inc, Rinc, refIsJ ? fi.face : fj.face,
-                    normal, refIsJ, out))
-    return out;
 
   // Phase 2: section of the incident body by the reference plane, clipped to the reference face
-  if (vertexContact) return out;  // no spring inside the prism: the witness line
   crossSectionInto(inc, Rinc, reference[0], refNormal, overlap, refIsJ ? fi.vertex : fj.vertex);
   clipToReferencePrism(overlap, reference, normal);
 

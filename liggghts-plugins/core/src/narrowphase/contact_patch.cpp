@@ -85,42 +85,4 @@ bool capCentroid(const Body& incident, const Mat3& R, const std::vector<Vec3>& r
   return true;
 }
 
-VertexSpringSum faceCornerSprings(const Body& incident, const Mat3& R,
-                                  const std::vector<Vec3>& reference, const Vec3& refNormal,
-                                  const Vec3& normal) {
-  VertexSpringSum sum;
-  const Vec3& p = reference[0];
-  Vec3 centre = Vec3::Zero();
-  for (const Vec3& q : reference) centre += q;
-  centre /= static_cast<double>(reference.size());
-  thread_local std::vector<Vec3> sides;  // inward side-plane normals, one per reference edge
-  sides.clear();
-  for (std::size_t k = 0; k < reference.size(); ++k) {
-    const Vec3 m = normal.cross(reference[(k + 1) % reference.size()] - reference[k]);
-    sides.push_back(m.dot(centre - reference[k]) < 0.0 ? Vec3(-m) : m);
-  }
-  double weight = 0.0;
-  Vec3 weighted = Vec3::Zero();
-  for (int v = 0; v < static_cast<int>(incident.shape->vertices().size()); ++v) {
-    const Vec3 x = vertexWorld(incident, R, v);
-    const double depth = -refNormal.dot(x - p);
-    if (!(depth > 0.0)) continue;
-    bool inside = true;
-    for (std::size_t k = 0; k < sides.size() && inside; ++k)
-      inside = sides[k].dot(x - reference[k]) >= 0.0;
-    if (!inside) continue;
-    const double root = std::sqrt(depth), w = depth * root;
-    sum.deepestDepth = std::max(sum.deepestDepth, depth);
-    sum.rootDepthSum += root;
-    weight += w;
-    weighted += w * x;
-    ++sum.vertices;
-  }
-  if (weight > 0.0) {
-    sum.effectiveDepth = std::cbrt(weight * weight);
-    sum.loadCentre = weighted / weight;
-  }
-  return sum;
-}
-
 }  // namespace idem::narrowphase

@@ -117,10 +117,6 @@ void finishContact(const PosedPair& pair, const FastOptions& options, int hintI,
                           options.tolerances, hintI, hintJ, hintsAreSupports, options.facePoint);
   r.contactPoint = m.point;
   r.contactArea = m.area;
-  if (m.overlap > 0.0) {  // the corner springs' depth and normal (FacePoint::Corners)
-    r.overlap = m.overlap;
-    r.normal = m.normal;
-  }
   r.featureI = m.featureI;
   r.featureJ = m.featureJ;
   r.type = contactTypeOf(m.featureI, m.featureJ);

@@ -257,19 +257,21 @@ struct RockingPath {
 };
 constexpr double kRockDepth = 1e-3, kRockAngle = 0.02;
 constexpr int kRockSteps = 400;
-RockingPath rockCube(const FastOptions& options, const Vec3& axis = Vec3::UnitY(),
-                     int steps = kRockSteps) {
+/// `exact`: exactContact instead (the overlap volume's centroid); `axis`, `steps`: the tilt's
+/// axis and the number of steps to kRockAngle.
+RockingPath rockCube(const FastOptions& options, bool exact = false,
+                     const Vec3& axis = Vec3::UnitY(), int steps = kRockSteps) {
   const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
                                 slab = shape::box(10.0, 10.0, 1.0);
   const Body j{&slab, {Vec3::Zero(), Quat::Identity()}};
   RockingPath path;
   for (int k = 0; k <= steps; ++k) {
-    const Quat Q(Eigen::AngleAxisd(steps > 0 ? kRockAngle * k / steps : 0.0, axis.normalized()));
+    const Quat Q(Eigen::AngleAxisd(kRockAngle * k / steps, axis.normalized()));
     const Mat3 R = Q.toRotationMatrix();
     const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
     SeparationCache cache;
-    const ContactResult r =
-        fastContact(Body{&cube, {Vec3(0, 0, 0.5 + reach - kRockDepth), Q}}, j, cache, options);
+    const Body i{&cube, {Vec3(0, 0, 0.5 + reach - kRockDepth), Q}};
+    const ContactResult r = exact ? exactContact(i, j) : fastContact(i, j, cache, options);
     path.allColliding = path.allColliding && r.status == ContactStatus::Colliding;
     if (k > 0) path.worstJump = std::max(path.worstJump, (r.contactPoint - path.final).norm());
     path.final = r.contactPoint;
@@ -319,49 +321,21 @@ TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocksDepthWe
   EXPECT_NEAR(path.final.y(), 0.0, 1e-12);
 }
 
-TEST(NarrowPhaseConsistency, CornerSpringsMoveContinuouslyWhileACubeRocks) {
-  // rockCube about y (the low edge stays parallel: face-face, then edge-face) and about
-  // (1, 2, 0) (no edge stays parallel: face-face, then vertex-face at the feature angle, 1e-3
-  // rad, while all four bottom corners still penetrate; the second deepest rises by 0.447 theta
-  // and leaves at theta = 2.2e-3). The feature-angle rules jump there from the section's
-  // (depth-weighted) centroid to the deepest corner (0.28 L). FacePoint::Corners: the corners
-  // beyond the slab's top are Hertz springs (contact_patch.h), which enter and leave at zero
-  // depth, so the point moves continuously: by at most about L^2 / s per radian (the load
-  // centre of two corners L apart, x = L/2 (1 - u^{3/2}) / (1 + u^{3/2}) with u = 1 - L theta /
-  // s, moves at most 3 L^2 / (8 s) per radian; the rotation itself moves the corners by L), and
-  // its largest move per step halves when the step does (a jump would not).
+TEST(NarrowPhaseConsistency, ExactContactPointMovesContinuouslyWhileACubeRocks) {
+  // The EXACT method's point (the overlap volume's centroid) and depth are integrals over the
+  // overlap: continuous in the poses whatever the features, about y (face-face, then edge-face)
+  // and about (1, 2, 0), where the FAST features turn vertex-face at the feature angle while all
+  // four bottom corners still penetrate (the second deepest leaves at theta = 2.2e-3) and FAST's
+  // point jumps to the deepest corner. The largest move per step stays below the FAST
+  // depth-weighted bound L^2 / (3 s) per radian times sqrt 2 and halves when the step does (a
+  // jump would not).
   const double s = kRockDepth, L = 1.0, dTheta = kRockAngle / kRockSteps;
-  FastOptions corners;
-  corners.facePoint = FacePoint::Corners;
   for (const Vec3& axis : {Vec3(0.0, 1.0, 0.0), Vec3(1.0, 2.0, 0.0)}) {
-    const RockingPath path = rockCube(corners, axis), fine = rockCube(corners, axis, 2 * kRockSteps);
+    const RockingPath path = rockCube({}, true, axis), fine = rockCube({}, true, axis, 2 * kRockSteps);
     ASSERT_TRUE(path.allColliding && fine.allColliding);
-    EXPECT_LT(path.worstJump, L * L / s * dTheta) << axis.transpose();
+    EXPECT_LT(path.worstJump, std::sqrt(2.0) * L * L / (3.0 * s) * dTheta) << axis.transpose();
     EXPECT_LT(fine.worstJump, 0.6 * path.worstJump) << axis.transpose();
-    // untilted: four corners at depth s share the load, at the face's centre, s/2 deep; the
-    // law's depth is the springs' effective depth (4 s^{3/2})^{2/3}
-    SeparationCache cache;
-    const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0), slab = shape::box(10.0, 10.0, 1.0);
-    const ContactResult flat = fastContact(Body{&cube, {Vec3(0, 0, 1.0 - s), Quat::Identity()}},
-                                           Body{&slab, {Vec3::Zero(), Quat::Identity()}}, cache, corners);
-    EXPECT_NEAR((flat.contactPoint - Vec3(0.0, 0.0, 0.5 - 0.5 * flat.overlap)).norm(), 0.0, 1e-12);
-    EXPECT_NEAR(flat.overlap, std::cbrt(16.0) * s, 1e-12);
   }
-  // the feature-angle rules jump off axis: their largest move does not shrink with the step
-  const Vec3 axis(1.0, 2.0, 0.0);
-  for (FacePoint rule : {FacePoint::SectionCentroid, FacePoint::DepthWeighted}) {
-    FastOptions old;
-    old.facePoint = rule;
-    const double coarse = rockCube(old, axis).worstJump;
-    EXPECT_GT(coarse, 0.1 * L);
-    EXPECT_GT(rockCube(old, axis, 2 * kRockSteps).worstJump, 0.9 * coarse);
-  }
-  // one corner left (off axis, theta = 0.02): the vertex-face contact of every rule
-  EXPECT_NEAR((rockCube(corners, axis).final - rockCube(FastOptions{}, axis).final).norm(), 0.0, 1e-12);
-  // two corners left (about y, theta = 0.02): the low edge's middle, x = (cos t - sin t) / 2
-  const double t = kRockAngle;
-  EXPECT_NEAR(rockCube(corners).final.x(), 0.5 * (std::cos(t) - std::sin(t)), 1e-12);
-  EXPECT_NEAR(rockCube(corners).final.y(), 0.0, 1e-12);
 }
 
 TEST(NarrowPhaseConsistency, MakeContactFillsKinematicsAndLeverArms) {

@@ -140,14 +140,6 @@ TEST(NarrowPhaseFast, RestingCubeContactPointIsTheCentroidOfTheOverlapSquare) {
     EXPECT_NEAR((r0.contactPoint - expected).norm(), 0.0, 1e-12);
     EXPECT_NEAR(r0.contactArea, 0.7 * 0.8, 1e-12);
   }
-  // corner springs: one corner of each cube inside the other's face, (-0.2, -0.3) and
-  // (0.5, 0.5), both s deep: the load centre is their middle, the square's centroid again, and
-  // the law's depth is (2 s^{3/2})^{2/3}, the point half of it below the top face
-  const ContactResult rc = fast(placed(cube, Vec3(0.3, 0.2, 1.0 - s)), j, FacePoint::Corners);
-  ASSERT_EQ(rc.status, ContactStatus::Colliding);
-  EXPECT_NEAR(rc.overlap, std::cbrt(4.0) * s, 1e-12);
-  EXPECT_NEAR((rc.contactPoint.head<2>() - expected.head<2>()).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(rc.contactPoint.z(), 0.5 - 0.5 * rc.overlap, 1e-12);
   // tiny tilts (the section's area centroid): the point moves by O(angle), never jumps to a corner
   std::mt19937_64 rng(43);
   for (double angle : {1e-10, 1e-8, 1e-6, 1e-5}) {

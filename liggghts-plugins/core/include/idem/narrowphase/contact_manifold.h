@@ -44,11 +44,6 @@
 // edge-face and face-face contacts; a contact with a vertex feature does not build the polygon
 // (its point is on the witness line) and reports area 0. Witness points: for edge-edge the
 // closest points of the two edges, for vertex-face the vertex and its projection on the face.
-// FacePoint::Corners: every contact with a face feature (vertex-face too) takes the reference
-// face as above and becomes the corner springs of the incident body against it
-// (faceCornerSprings, contact_patch.h): the depth, normal and point of a potential force that
-// changes continuously as a face tilts into an edge or a vertex contact (one corner: the
-// vertex-face contact above). Edge-edge keeps the witness points and the EPA depth.
 #pragma once
 
 #include <vector>
@@ -77,11 +72,6 @@ FeatureInfo supportingFeature(const Body& b, const Mat3& rotation, const Vec3& d
 struct ManifoldPoint {
   Vec3 point = Vec3::Zero();
   double area = 0.0;
-  /// FacePoint::Corners with at least one spring: the law's depth (the springs' effective
-  /// depth) and normal (the reference face's, from j to i); otherwise overlap = 0 and the
-  /// narrow phase's depth and normal stand
-  double overlap = 0.0;
-  Vec3 normal = Vec3::Zero();
   Feature featureI = Feature::Vertex;
   Feature featureJ = Feature::Vertex;
 };

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "idem/narrowphase/types.h"
-#include "idem/narrowphase/walls.h"
 
 namespace idem::narrowphase {
 
@@ -40,23 +39,5 @@ double overlapPatchArea(const Body& i, const Body& j, const Vec3& point, const V
 /// cap has no depth-weighted area above rounding. `incident`: the incident body and its rotation.
 bool capCentroid(const Body& incident, const Mat3& R, const std::vector<Vec3>& reference,
                  const Vec3& refNormal, const Vec3& normal, Vec3& centroid);
-
-/// The corner springs of a contact with a reference face (FacePoint::Corners): every corner k of
-/// the incident body beyond the reference plane (through reference[0], outward unit normal
-/// refNormal) inside the prism over the reference face (side planes containing `normal`) is a
-/// Hertz spring of the pair's stiffness on its depth d_k, U = sum_k 2/5 K d_k^{5/2}, as
-/// fix wall/polyhedron's corners on a plane (walls.h, VertexSpringSum): the law sees the depth
-/// s = (sum_k d_k^{3/2})^{2/3}, whose Hertz force K s^{3/2} is the springs' total, acting along
-/// refNormal through their d^{3/2}-weighted centre, which gives their total moment on both
-/// bodies: exactly -grad U, a potential force. One corner is the vertex-face contact of the
-/// depth's gradient (the EPA depth and the witness line); a face on a face shares its load among
-/// its corners, which enter and leave at zero depth through the reference plane, so the force
-/// and its point change continuously as the face tilts into an edge or a vertex contact (no jump
-/// at the feature angle, and a tilted face has a restoring moment). A corner that leaves the
-/// prism sideways while beyond the plane drops out with its depth (where the reference body's
-/// side face takes over: an edge-edge contact of the narrow phase).
-VertexSpringSum faceCornerSprings(const Body& incident, const Mat3& R,
-                                  const std::vector<Vec3>& reference, const Vec3& refNormal,
-                                  const Vec3& normal);
 
 }  // namespace idem::narrowphase

@@ -85,14 +85,7 @@ struct ContactResult {
 /// Where the single force of an edge-face or face-face contact acts (contact_manifold.h).
 enum class FacePoint {
   SectionCentroid,  ///< the area centroid of the clipped section (the default)
-  DepthWeighted,    ///< the depth-weighted centroid of the overlap (capCentroid, contact_patch.h)
-  /// Every contact with a reference face (vertex-face too) as corner springs: the incident
-  /// body's corners beyond the reference plane inside the reference face's prism, each a Hertz
-  /// spring (faceCornerSprings, contact_patch.h); sets the law's depth as well as the point
-  Corners,
-  /// Every contact on the witness line of the depth's gradient (edge-face and face-face too):
-  /// the Hertz force is -grad U exactly, with kinks where the deepest vertex changes
-  Gradient
+  DepthWeighted     ///< the depth-weighted centroid of the overlap (capCentroid, contact_patch.h)
 };
 
 /// Tolerances, all RELATIVE to the length scale of the pair (the smaller bounding radius).
