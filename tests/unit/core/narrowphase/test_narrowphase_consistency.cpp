@@ -257,18 +257,21 @@ struct RockingPath {
 };
 constexpr double kRockDepth = 1e-3, kRockAngle = 0.02;
 constexpr int kRockSteps = 400;
-RockingPath rockCube(const FastOptions& options) {
+/// `exact`: exactContact instead (the overlap volume's centroid); `axis`, `steps`: the tilt's
+/// axis and the number of steps to kRockAngle.
+RockingPath rockCube(const FastOptions& options, bool exact = false,
+                     const Vec3& axis = Vec3::UnitY(), int steps = kRockSteps) {
   const shape::ConvexPolyhedron cube = shape::box(1.0, 1.0, 1.0),
                                 slab = shape::box(10.0, 10.0, 1.0);
   const Body j{&slab, {Vec3::Zero(), Quat::Identity()}};
   RockingPath path;
-  for (int k = 0; k <= kRockSteps; ++k) {
-    const Quat Q(Eigen::AngleAxisd(kRockAngle * k / kRockSteps, Vec3::UnitY()));
+  for (int k = 0; k <= steps; ++k) {
+    const Quat Q(Eigen::AngleAxisd(kRockAngle * k / steps, axis.normalized()));
     const Mat3 R = Q.toRotationMatrix();
     const double reach = 0.5 * (std::abs(R(2, 0)) + std::abs(R(2, 1)) + std::abs(R(2, 2)));
     SeparationCache cache;
-    const ContactResult r =
-        fastContact(Body{&cube, {Vec3(0, 0, 0.5 + reach - kRockDepth), Q}}, j, cache, options);
+    const Body i{&cube, {Vec3(0, 0, 0.5 + reach - kRockDepth), Q}};
+    const ContactResult r = exact ? exactContact(i, j) : fastContact(i, j, cache, options);
     path.allColliding = path.allColliding && r.status == ContactStatus::Colliding;
     if (k > 0) path.worstJump = std::max(path.worstJump, (r.contactPoint - path.final).norm());
     path.final = r.contactPoint;
@@ -316,6 +319,23 @@ TEST(NarrowPhaseConsistency, ContactPointMovesContinuouslyWhileACubeRocksDepthWe
   const double t = kRockAngle, edge = 0.5 * (std::cos(t) - std::sin(t));
   EXPECT_NEAR(path.final.x(), edge + (s * std::tan(t) - s / std::tan(t)) / 3.0, 1e-9);
   EXPECT_NEAR(path.final.y(), 0.0, 1e-12);
+}
+
+TEST(NarrowPhaseConsistency, ExactContactPointMovesContinuouslyWhileACubeRocks) {
+  // The EXACT method's point (the overlap volume's centroid) and depth are integrals over the
+  // overlap: continuous in the poses whatever the features, about y (face-face, then edge-face)
+  // and about (1, 2, 0), where the FAST features turn vertex-face at the feature angle while all
+  // four bottom corners still penetrate (the second deepest leaves at theta = 2.2e-3) and FAST's
+  // point jumps to the deepest corner. The largest move per step stays below the FAST
+  // depth-weighted bound L^2 / (3 s) per radian times sqrt 2 and halves when the step does (a
+  // jump would not).
+  const double s = kRockDepth, L = 1.0, dTheta = kRockAngle / kRockSteps;
+  for (const Vec3& axis : {Vec3(0.0, 1.0, 0.0), Vec3(1.0, 2.0, 0.0)}) {
+    const RockingPath path = rockCube({}, true, axis), fine = rockCube({}, true, axis, 2 * kRockSteps);
+    ASSERT_TRUE(path.allColliding && fine.allColliding);
+    EXPECT_LT(path.worstJump, std::sqrt(2.0) * L * L / (3.0 * s) * dTheta) << axis.transpose();
+    EXPECT_LT(fine.worstJump, 0.6 * path.worstJump) << axis.transpose();
+  }
 }
 
 TEST(NarrowPhaseConsistency, MakeContactFillsKinematicsAndLeverArms) {
