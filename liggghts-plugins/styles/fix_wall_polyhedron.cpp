@@ -79,9 +79,9 @@ double FixWallPolyhedron::particleSize(int i) const {
 }
 
 bool FixWallPolyhedron::mayMeet(int i, const np::WallTriangle& t, double slack, bool fixed) const {
-  // a polyhedron's corner in a crease's region may lie beyond the triangle: every triangle of
-  // the mesh lists (within the bounding radius + slack of its plane and edges) stays
-  return shapes_->isPolyhedron(i) || FixWallHertzMindlin::mayMeet(i, t, slack, fixed);
+  if (!shapes_->isPolyhedron(i)) return FixWallHertzMindlin::mayMeet(i, t, slack, fixed);
+  return np::polyhedronMayMeet(t, toVec3(atom->x[i]), shapes_->scaledShape(i).boundingRadius(),
+                               slack, fixed);
 }
 
 void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {

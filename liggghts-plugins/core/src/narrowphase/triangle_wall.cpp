@@ -351,6 +351,19 @@ bool sphereMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
   return false;
 }
 
+bool regionIsPrism(const WallTriangle& t) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(t.sideNormal[k].dot(t.normal)) <= 1e-12)) return false;
+  return true;
+}
+
+bool polyhedronMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
+                       bool fixedRegions) {
+  if (!fixedRegions || !regionIsPrism(t)) return true;
+  // a side plane tilted by rounding (<= 1e-12) widens the prism by as much times the depth
+  return distanceToTriangle(t, c) < (r + slack) * (1.0 + 1e-9);
+}
+
 std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const WallTriangle& t) {
   const double signedHeight = t.normal.dot(c - t.node[0]);
   if (!(std::abs(signedHeight) < r)) return std::nullopt;

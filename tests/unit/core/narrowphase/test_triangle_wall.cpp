@@ -278,6 +278,51 @@ TEST(TriangleWall, SphereMayMeetKeepsEveryTriangleASphereCanReach) {
   EXPECT_GT(checked, 0);
 }
 
+TEST(TriangleWall, PolyhedronMayMeetKeepsEveryTriangleACornerCanReach) {
+  // a box over a flat mesh with active boundary edges and corners: a triangle that
+  // polyhedronMayMeet drops at a neighbour-list build gets no corner and no feature contact of
+  // the box moved by up to the slack and turned anyhow; the test drops triangles; at a crease
+  // (no prism region) it drops none
+  std::mt19937_64 rng(29);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
+  auto mesh = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
+  for (WallTriangle& t : mesh) {
+    ASSERT_TRUE(regionIsPrism(t));
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 m = 0.5 * (t.node[k] + t.node[(k + 1) % 3]);
+      t.edgeActive[k] = std::max(std::abs(m.x()), std::abs(m.y())) > 3.0 - 1e-12;
+      t.cornerActive[k] = std::max(std::abs(t.node[k].x()), std::abs(t.node[k].y())) > 3.0 - 1e-12;
+    }
+  }
+  const double r = b.boundingRadius(), slack = 0.2;
+  int dropped = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vec3 c(uniform(rng, -4, 4), uniform(rng, -4, 4), uniform(rng, -0.8, 0.8));
+    for (const WallTriangle& t : mesh) {
+      if (polyhedronMayMeet(t, c, r, slack, true)) continue;
+      ++dropped;
+      for (int m = 0; m < 10; ++m) {
+        Vec3 d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+        d *= uniform(rng, 0, slack) / d.norm();
+        const Body body = placed(b, c + d, randomRotation(rng));
+        const Mat3 R = rotationOf(body);
+        EXPECT_EQ(triangleSprings(body, R, t).vertices, 0) << "at " << c.transpose();
+        if (reachesActiveFeature(body, t)) {
+          const auto feature = triangleFeatureContact(body, R, t);
+          EXPECT_FALSE(feature && feature->colliding()) << "at " << c.transpose();
+        }
+      }
+    }
+  }
+  EXPECT_GT(dropped, 1000 * 8);  // of 18 triangles, most are out of reach of most boxes
+  const Vec3 a(0, -1, 0), e(0, 1, 0), f(-1, 0, 0), g(std::cos(0.3), 0, std::sin(0.3));
+  const std::array<Vec3, 3> n0{{a, e, f}}, n1{{e, a, g}};
+  const WallTriangle creased = meshTriangle(n0, {*triangleNormal(n1), std::nullopt, std::nullopt});
+  EXPECT_FALSE(regionIsPrism(creased));
+  EXPECT_TRUE(polyhedronMayMeet(creased, Vec3(30, 30, 30), r, slack, true));
+  EXPECT_TRUE(polyhedronMayMeet(mesh[0], Vec3(30, 30, 30), r, slack, false));  // a moving mesh
+}
+
 TEST(TriangleWall, DegenerateTriangleHasNoNormal) {
   EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 0, 0)}).has_value());
   EXPECT_FALSE(triangleNormal({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)}).has_value());

@@ -140,6 +140,20 @@ double distanceToTriangle(const WallTriangle& t, const Vec3& x);
 bool sphereMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
                    bool fixedRegions);
 
+/// Whether the triangle's region is the prism over it: every side plane perpendicular to the
+/// triangle (boundary edges, and edges shared with a coplanar neighbour), up to rounding.
+bool regionIsPrism(const WallTriangle& t);
+
+/// Whether a convex particle (centre c, bounding radius r) can press a corner into the
+/// triangle's region or meet one of its active features after the two have moved apart by at
+/// most `slack` (a candidate test at a neighbour-list build). A corner below the triangle's
+/// plane in a prism region lies over the triangle, so the bounding sphere then meets the
+/// triangle: a prism region of a mesh that does not move (`fixedRegions`) is kept only within
+/// r + slack of the triangle; every other triangle is kept (a crease's region reaches beyond
+/// its triangle). Conservative: false only for pairs that cannot touch.
+bool polyhedronMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
+                       bool fixedRegions);
+
 /// Where a sphere (centre c, radius r) meets the triangle, as the wall point and the normal
 /// towards the centre: the face when the foot of the perpendicular from c lies in the
 /// triangle's region, else the closest point of an active edge or corner; nullopt if none of
