@@ -110,24 +110,36 @@ void MeshWallTriangles::checkRadii(const double* radius, const int* mask, int gr
            "; the pair style's cutoff must cover the largest grain (a granular pair style)");
 }
 
+void MeshWallTriangles::readTriangle(int m, int i) {
+  TriMesh* mesh = meshes_[m]->triMesh();
+  np::WallTriangle& t = triangles_[m][i];
+  for (int k = 0; k < 3; ++k) {
+    double x[3];
+    mesh->node(i, k, x);
+    t.node[k] = vec(x);
+    t.edgeActive[k] = mesh->edgeActive(i, k);
+    t.cornerActive[k] = mesh->cornerActive(i, k);
+  }
+  t.normal = np::triangleNormal(t.node, 0.0).value_or(Vec3::UnitZ());
+}
+
+void MeshWallTriangles::sidePlanes(int m, int i) {
+  // the bisector with the neighbour across each shared edge
+  const Across& across = across_[m][i];
+  std::array<std::optional<Vec3>, 3> neighbour;
+  for (int k = 0; k < 3; ++k)
+    if (across.local[k] >= 0) neighbour[k] = triangles_[m][across.local[k]].normal;
+  triangles_[m][i].ownsEdge = across.owns;
+  np::setSidePlanes(triangles_[m][i], neighbour);
+}
+
 void MeshWallTriangles::buildTriangles(int m, bool topology) {
   TriMesh* mesh = meshes_[m]->triMesh();
   const int nall = mesh->sizeLocal() + mesh->sizeGhost();
-  auto& tris = triangles_[m];
-  tris.resize(nall);
-  for (int i = 0; i < nall; ++i) {
-    np::WallTriangle& t = tris[i];
-    for (int k = 0; k < 3; ++k) {
-      double x[3];
-      mesh->node(i, k, x);
-      t.node[k] = vec(x);
-      t.edgeActive[k] = mesh->edgeActive(i, k);
-      t.cornerActive[k] = mesh->cornerActive(i, k);
-    }
-    t.normal = np::triangleNormal(t.node, 0.0).value_or(Vec3::UnitZ());
-  }
+  triangles_[m].resize(nall);
+  for (int i = 0; i < nall; ++i) readTriangle(m, i);
   auto& across = across_[m];
-  if (topology || across.size() != tris.size()) {
+  if (topology || across.size() != triangles_[m].size()) {
     across.assign(nall, Across{});
     for (int i = 0; i < nall; ++i)
       for (int j = 0; j < mesh->nNeighs(i); ++j) {
@@ -139,14 +151,30 @@ void MeshWallTriangles::buildTriangles(int m, bool topology) {
         across[i].owns[ie] = mesh->id(i) < id;
       }
   }
-  // side planes: the bisector with the neighbour across each shared edge
-  for (int i = 0; i < nall; ++i) {
-    std::array<std::optional<Vec3>, 3> neighbour;
-    for (int k = 0; k < 3; ++k)
-      if (across[i].local[k] >= 0) neighbour[k] = tris[across[i].local[k]].normal;
-    tris[i].ownsEdge = across[i].owns;
-    np::setSidePlanes(tris[i], neighbour);
+  for (int i = 0; i < nall; ++i) sidePlanes(m, i);
+}
+
+void MeshWallTriangles::markInUse() {
+  read_.assign(meshes_.size(), {});
+  sided_.assign(meshes_.size(), {});
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    std::vector<char> sided(triangles_[m].size(), 0), read(triangles_[m].size(), 0);
+    for (const Candidate& c : candidates_)
+      if (c.mesh == static_cast<int>(m)) sided[c.tri] = read[c.tri] = 1;
+    for (std::size_t i = 0; i < sided.size(); ++i)
+      if (sided[i])
+        for (int k : across_[m][i].local)
+          if (k >= 0) read[k] = 1;
+    for (std::size_t i = 0; i < sided.size(); ++i) {
+      if (read[i]) read_[m].push_back(static_cast<int>(i));
+      if (sided[i]) sided_[m].push_back(static_cast<int>(i));
+    }
   }
+}
+
+void MeshWallTriangles::refreshInUse(int m) {
+  for (int i : read_[m]) readTriangle(m, i);
+  for (int i : sided_[m]) sidePlanes(m, i);
 }
 
 bool MeshWallTriangles::update(int nlocal, bool rebuilt, const MayMeet& mayMeet) {
@@ -154,21 +182,26 @@ bool MeshWallTriangles::update(int nlocal, bool rebuilt, const MayMeet& mayMeet)
   velocity_.assign(meshes_.size(), nullptr);
   // fix neighlist/mesh rebuilds its lists only with the neighbour lists: so do the candidates
   const bool relist = rebuilt || first_.size() != static_cast<std::size_t>(nlocal) + 1;
+  moves_.resize(meshes_.size());
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     TriMesh* mesh = meshes_[m]->triMesh();
     const std::size_t nall = mesh->sizeLocal() + mesh->sizeGhost();
-    if (rebuilt || mesh->isMoving() || mesh->isDeforming() || triangles_[m].size() != nall)
+    moves_[m] = mesh->isMoving() || mesh->isDeforming();
+    // the candidates' triangles only between listings: no other triangle is read
+    if (relist || triangles_[m].size() != nall)
       buildTriangles(static_cast<int>(m), rebuilt);
+    else if (moves_[m])
+      refreshInUse(static_cast<int>(m));
     auto* v = mesh->prop().getElementProperty<MultiVectorContainer<double, 3, 3>>("v");
     if (v) velocity_[m] = v->begin();
   }
   if (!relist) return false;
+  ++listing_;
   kept_.clear();
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    TriMesh* mesh = meshes_[m]->triMesh();
     // until the next build an atom moves by at most skin/2, and so does each node of a moving
     // mesh (LIGGGHTS's triggers; stock's mesh lists use the same margins)
-    const bool fixed = !mesh->isMoving() && !mesh->isDeforming();
+    const bool fixed = !moves_[m];
     const double slack = (fixed ? 0.5 : 1.0) * neighbor->skin;
     FixNeighlistMesh* list = meshes_[m]->meshNeighlist();
     const int nall = static_cast<int>(triangles_[m].size());
@@ -188,6 +221,7 @@ bool MeshWallTriangles::update(int nlocal, bool rebuilt, const MayMeet& mayMeet)
   for (int i = 0; i < nlocal; ++i)
     std::sort(candidates_.begin() + first_[i], candidates_.begin() + first_[i + 1],
               [this](const Candidate& a, const Candidate& b) { return key(a) < key(b); });
+  markInUse();
   return true;
 }
 

@@ -35,11 +35,17 @@ class MeshWallTriangles : protected Pointers {
   /// two move apart by at most `slack` in the meantime; `fixed`: the mesh does not move.
   using MayMeet = std::function<bool(int i, const idem::narrowphase::WallTriangle& t,
                                      double slack, bool fixed)>;
-  /// Brings the triangles up to date (all of them after a neighbour-list build, `rebuilt`, or
-  /// when the mesh moves; nothing otherwise) and, after a build, lists per local atom its
+  /// Brings the triangles up to date (all of them when the candidates are listed anew; between
+  /// listings those of the candidates, and their neighbours' normals, when the mesh moves;
+  /// nothing otherwise) and, after a neighbour-list build (`rebuilt`), lists per local atom its
   /// candidate triangles (firstCandidate(i) .. lastCandidate(i)): those of the meshes'
   /// neighbour lists that mayMeet keeps. Returns whether the candidates were listed anew.
   bool update(int nlocal, bool rebuilt, const MayMeet& mayMeet);
+  /// Counts the listings: the candidates (and the triangles of meshes that do not move) stay
+  /// the same while it does.
+  unsigned listing() const { return listing_; }
+  /// Whether the candidate's mesh moves (fix move/mesh): its triangles change every step.
+  bool moves(const Candidate& c) const { return moves_[c.mesh]; }
   int firstCandidate(int i) const { return first_[i]; }
   int lastCandidate(int i) const { return first_[i + 1]; }
   int candidateCount() const { return static_cast<int>(candidates_.size()); }
@@ -67,6 +73,15 @@ class MeshWallTriangles : protected Pointers {
   /// The triangles' nodes, normals and side planes; with `topology`, first their neighbours
   /// across each edge (local index, -1 if none here).
   void buildTriangles(int m, bool topology);
+  void readTriangle(int m, int i);   // nodes, active edges and corners, normal
+  void sidePlanes(int m, int i);     // from its neighbours' normals (read before)
+  /// Those of the candidates (sided_) and their neighbours (read_), per mesh: the triangles a
+  /// moving mesh brings up to date between listings.
+  void markInUse();
+  void refreshInUse(int m);
+  std::vector<std::vector<int>> read_, sided_;
+  std::vector<char> moves_;  // per mesh
+  unsigned listing_ = 0;
   struct Across {
     std::array<int, 3> local{{-1, -1, -1}};
     std::array<bool, 3> owns{{true, true, true}};
