@@ -111,6 +111,7 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   const np::Tolerances tolerances;
   const double sameDirection = std::cos(tolerances.featureAngle);
   int nFacets = 0;
+  if (samePlaneListing_ != mesh().listing()) listSamePlanes();
   np::cornerArms(body, R, arms_);
   for (int k = mesh().firstCandidate(i); k < mesh().lastCandidate(i); ++k) {
     const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
@@ -121,13 +122,14 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
       }
     }
     int g = 0;  // the facet of this triangle's plane, else a new one
-    while (g < nFacets && !np::onFacetPlane(facets_[g].springs, t, sameDirection, 1e-3 * L)) ++g;
+    while (g < nFacets && !inFacetPlane(i, facets_[g], k, sameDirection)) ++g;
     if (g == nFacets) {
       if (++nFacets > static_cast<int>(facets_.size())) facets_.emplace_back();
       np::beginFacet(facets_[g].springs, body, arms_, t);
       facets_[g].candidates.clear();
       facets_[g].main = -1;
       facets_[g].mainCount = 0;
+      facets_[g].begun = k;
     }
     Facet& f = facets_[g];
     const int taken = np::addTriangle(f.springs, body, arms_, t);
@@ -140,5 +142,35 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
     if (f.main < 0) continue;
     const np::ContactResult r = np::springContact(body, f.springs.sum, tolerances);
     if (r.colliding()) add(r, f.main, &f);
+  }
+}
+
+bool FixWallPolyhedron::inFacetPlane(int i, const Facet& f, int k, double cosAngle) const {
+  const std::uint64_t listed = samePlane_[k];
+  if (!(listed & kNotListed)) return (listed >> (f.begun - mesh().firstCandidate(i))) & 1u;
+  const double L = shapes_->equivalentDiameter(i);
+  return np::onFacetPlane(f.springs, mesh().triangle(mesh().candidate(k)), cosAngle, 1e-3 * L);
+}
+
+void FixWallPolyhedron::listSamePlanes() {
+  // onFacetPlane(facet begun by a, b) is coplanar(a, b): the facet's plane is a's, oriented
+  samePlaneListing_ = mesh().listing();
+  samePlane_.assign(mesh().candidateCount(), kNotListed);
+  const double sameDirection = std::cos(np::Tolerances{}.featureAngle);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int first = mesh().firstCandidate(i), last = mesh().lastCandidate(i);
+    if (first == last || !shapes_->isPolyhedron(i)) continue;
+    bool moves = false;
+    for (int k = first; k < last; ++k) moves = moves || mesh().moves(mesh().candidate(k));
+    if (moves) continue;
+    const double L = shapes_->equivalentDiameter(i);
+    for (int k = first; k < last && k - first < 63; ++k) {
+      std::uint64_t bits = 0;
+      for (int j = first; j < k; ++j)
+        if (np::coplanar(mesh().triangle(mesh().candidate(j)), mesh().triangle(mesh().candidate(k)),
+                         sameDirection, 1e-3 * L))
+          bits |= std::uint64_t(1) << (j - first);
+      samePlane_[k] = bits;
+    }
   }
 }

@@ -5,6 +5,7 @@
 #ifndef LMP_FIX_WALL_POLYHEDRON_H
 #define LMP_FIX_WALL_POLYHEDRON_H
 
+#include <cstdint>
 #include <vector>
 
 #include "fix_wall_hertz_mindlin.h"
@@ -40,9 +41,18 @@ class FixWallPolyhedron : public FixWallHertzMindlin {
     idem::narrowphase::FacetSprings springs;
     std::vector<int> candidates;   // the triangles holding its corners
     int main = -1, mainCount = 0;  // the one holding most (the history key)
+    int begun = -1;                // the candidate whose plane it is
   };
   std::vector<Facet> facets_;                  // reused
   std::vector<idem::narrowphase::Vec3> arms_;  // the corners of the atom in hand, R v_k
+  /// Per mesh candidate k of atom i: bit j set when candidate firstCandidate(i) + j (< k) lies
+  /// in k's plane (onFacetPlane's test, a function of the two triangles and the grain's size),
+  /// for triangles that do not move, once per listing; kNotListed: test it each step.
+  static constexpr std::uint64_t kNotListed = std::uint64_t(1) << 63;
+  std::vector<std::uint64_t> samePlane_;
+  unsigned samePlaneListing_ = ~0u;
+  void listSamePlanes();
+  bool inFacetPlane(int i, const Facet& f, int k, double cosAngle) const;
 };
 
 }  // namespace LAMMPS_NS
