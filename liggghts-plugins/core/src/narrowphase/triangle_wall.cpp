@@ -157,8 +157,10 @@ bool inRegion(const WallTriangle& t, const Vec3& x) {
 }
 
 void cornerArms(const Body& particle, const Mat3& R, std::vector<Vec3>& arms) {
-  arms.clear();
-  for (const Vec3& v : particle.shape->vertices()) arms.push_back(R * v);
+  const auto& vertices = particle.shape->vertices();
+  const Mat3 rotation = R;  // a local copy: the stores below cannot alias it
+  arms.resize(vertices.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k) arms[k] = rotation * vertices[k];
 }
 
 SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t) {
@@ -192,13 +194,17 @@ void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& 
   f.sum = SpringPart{};
   f.sum.normal = normalTowards(t, c);
   f.sum.planePoint = t.node[0];
-  const double centreHeight = f.sum.normal.dot(c - t.node[0]);
+  const Vec3 n = f.sum.normal;  // a local copy: the stores below cannot alias it
+  const double centreHeight = n.dot(c - t.node[0]);
   f.depth.resize(arms.size());
-  f.open.clear();
+  f.open.resize(arms.size());
+  int open = 0;
   for (std::size_t k = 0; k < arms.size(); ++k) {
-    f.depth[k] = -(centreHeight + f.sum.normal.dot(arms[k]));  // relative to the centre
-    if (f.depth[k] > 0.0) f.open.push_back(static_cast<int>(k));
+    const double depth = -(centreHeight + n.dot(arms[k]));  // relative to the centre
+    f.depth[k] = depth;
+    if (depth > 0.0) f.open[open++] = static_cast<int>(k);
   }
+  f.open.resize(open);
 }
 
 bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance) {
