@@ -9,7 +9,7 @@
 # it ("a scene without mesh walls pays nothing"). Writes results/cost.md. CALLGRIND=1 counts
 # instructions (valgrind) instead of CPU time, into results/cost_instructions.md: the figure of
 # record on a shared machine (STEPS=3000 keeps it to about 15 min). ONLY="sphere cube poly"
-# picks rows.
+# picks rows; OUT=FILE writes the table there instead.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -48,9 +48,9 @@ loop() {  # exe shape wall wallstyle stl -> CPU seconds of the timed $steps step
   if [ "$callgrind" = 1 ]; then /usr/bin/python3 -c "print(f'{($a - $b) / 1e6:.1f}')"; else /usr/bin/python3 -c "print(f'{$a - $b:.3f}')"; fi
 }
 if [ "$callgrind" = 1 ]; then
-  out="$here/results/cost_instructions.md"; what="instructions executed in the $steps steps on 1 rank [millions] (valgrind --tool=callgrind): those of a run with them minus those of the same run without them (one run each: the count does not depend on the machine's load);"
+  out="${OUT:-$here/results/cost_instructions.md}"; what="instructions executed in the $steps steps on 1 rank [millions] (valgrind --tool=callgrind): those of a run with them minus those of the same run without them (one run each: the count does not depend on the machine's load);"
 else
-  out="$here/results/cost.md"; what="CPU time of $steps steps on 1 rank [s]: user CPU of a run with them minus that of the same run without them, each the least of $repeats runs (the machine is shared: CPU time, not wall time);"
+  out="${OUT:-$here/results/cost.md}"; what="CPU time of $steps steps on 1 rank [s]: user CPU of a run with them minus that of the same run without them, each the least of $repeats runs (the machine is shared: CPU time, not wall time);"
 fi
 mkdir -p "$here/results"
 {
