@@ -51,9 +51,11 @@ double overlapAlong(const std::vector<Vec3>& x, const WallTriangle& t, const Vec
 }
 
 /// The axis of least overlap among the triangle normal (n, towards the particle), the
-/// particle's face normals and the edge-edge cross products (separating-axis theorem).
+/// particle's face normals and the edge-edge cross products (separating-axis theorem); the
+/// first axis of overlap <= `separated` found, if any (then the least is no larger: the
+/// pair is apart, which is all the caller asks).
 Axis leastOverlapAxis(const Body& particle, const Mat3& R, const std::vector<Vec3>& x,
-                      const WallTriangle& t, const Vec3& n) {
+                      const WallTriangle& t, const Vec3& n, double separated) {
   const Vec3& c = particle.pose.position;
   const Vec3 centroid = (t.node[0] + t.node[1] + t.node[2]) / 3.0;
   Axis best;
@@ -66,8 +68,12 @@ Axis leastOverlapAxis(const Body& particle, const Mat3& R, const std::vector<Vec
     if (s < best.overlap) best = Axis{a, s};
   };
   best = Axis{n, overlapAlong(x, t, n)};
-  for (const Vec3& m : particle.shape->faceNormals()) consider(R * m);
+  for (const Vec3& m : particle.shape->faceNormals()) {
+    if (best.overlap <= separated) return best;
+    consider(R * m);
+  }
   for (const auto& e : particle.shape->edges()) {
+    if (best.overlap <= separated) return best;
     const Vec3 d = R * (particle.shape->vertices()[e[1]] - particle.shape->vertices()[e[0]]);
     for (int k = 0; k < 3; ++k) consider(d.cross(t.node[(k + 1) % 3] - t.node[k]));
   }
@@ -157,10 +163,8 @@ bool inRegion(const WallTriangle& t, const Vec3& x) {
 }
 
 void cornerArms(const Body& particle, const Mat3& R, std::vector<Vec3>& arms) {
-  const auto& vertices = particle.shape->vertices();
-  const Mat3 rotation = R;  // a local copy: the stores below cannot alias it
-  arms.resize(vertices.size());
-  for (std::size_t k = 0; k < vertices.size(); ++k) arms[k] = rotation * vertices[k];
+  arms.clear();
+  for (const Vec3& v : particle.shape->vertices()) arms.push_back(R * v);
 }
 
 SpringPart triangleSprings(const Body& particle, const Mat3& R, const WallTriangle& t) {
@@ -194,17 +198,13 @@ void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& 
   f.sum = SpringPart{};
   f.sum.normal = normalTowards(t, c);
   f.sum.planePoint = t.node[0];
-  const Vec3 n = f.sum.normal;  // a local copy: the stores below cannot alias it
-  const double centreHeight = n.dot(c - t.node[0]);
+  const double centreHeight = f.sum.normal.dot(c - t.node[0]);
   f.depth.resize(arms.size());
-  f.open.resize(arms.size());
-  int open = 0;
+  f.open.clear();
   for (std::size_t k = 0; k < arms.size(); ++k) {
-    const double depth = -(centreHeight + n.dot(arms[k]));  // relative to the centre
-    f.depth[k] = depth;
-    if (depth > 0.0) f.open[open++] = static_cast<int>(k);
+    f.depth[k] = -(centreHeight + f.sum.normal.dot(arms[k]));  // relative to the centre
+    if (f.depth[k] > 0.0) f.open.push_back(static_cast<int>(k));
   }
-  f.open.resize(open);
 }
 
 bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance) {
@@ -292,7 +292,7 @@ std::optional<ContactResult> triangleFeatureContact(const Body& particle, const 
   for (int k = 0; k < static_cast<int>(particle.shape->vertices().size()); ++k)
     x.push_back(vertexWorld(particle, R, k));
   const Vec3 n = normalTowards(t, particle.pose.position);
-  const Axis axis = leastOverlapAxis(particle, R, x, t, n);
+  const Axis axis = leastOverlapAxis(particle, R, x, t, n, tolerance);
   ContactResult r;
   r.normal = axis.a;
   r.overlap = axis.overlap;

@@ -119,7 +119,8 @@ ContactResult springContact(const Body& particle, const SpringPart& springs,
 
 /// The feature part: the separating-axis contact of the particle with an active edge or corner
 /// of the triangle; nullopt when the axis of least overlap is the triangle's face or leaves
-/// through an inactive feature (the face part applies), Separated when they do not overlap.
+/// through an inactive feature (the face part applies), Separated when they do not overlap
+/// (then normal and overlap are of the first separating axis found, not the least).
 /// `featureI/J`, `type` are set (the triangle's feature is Edge or Vertex).
 std::optional<ContactResult> triangleFeatureContact(const Body& particle, const Mat3& R,
                                                     const WallTriangle& t,
