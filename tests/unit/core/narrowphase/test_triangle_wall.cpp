@@ -61,6 +61,45 @@ std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p
   return tris;
 }
 
+/// The boundary edges and corners of flatGrid(a, ...) (unmoved) made active, as LIGGGHTS marks
+/// a mesh's rim.
+void activateBoundary(std::vector<WallTriangle>& mesh, double a) {
+  const auto onBoundary = [a](const Vec3& x) {
+    return std::max(std::abs(x.x()), std::abs(x.y())) > a - 1e-12;
+  };
+  for (WallTriangle& t : mesh)
+    for (int k = 0; k < 3; ++k) {
+      t.edgeActive[k] = onBoundary(0.5 * (t.node[k] + t.node[(k + 1) % 3]));
+      t.cornerActive[k] = onBoundary(t.node[k]);
+    }
+}
+
+/// A random displacement of length up to `slack`.
+Vec3 randomShift(std::mt19937_64& rng, double slack) {
+  Vec3 d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
+  d *= uniform(rng, 0, slack) / d.norm();
+  return d;
+}
+
+/// The 18 triangles of flatGrid(3, 3) with an active rim against `trials` random centres over
+/// and beside it: calls check(c, t) for every triangle t that keep(t, c) drops at a
+/// neighbour-list build; returns how many it dropped.
+template <class Keep, class Check>
+int forEachDropped(std::mt19937_64& rng, int trials, Keep keep, Check check) {
+  auto mesh = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
+  activateBoundary(mesh, 3.0);
+  int dropped = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Vec3 c(uniform(rng, -4, 4), uniform(rng, -4, 4), uniform(rng, -0.8, 0.8));
+    for (const WallTriangle& t : mesh) {
+      if (keep(t, c)) continue;
+      ++dropped;
+      check(c, t);
+    }
+  }
+  return dropped;
+}
+
 /// A flat n x n mesh of [-3, 3]^2 under a random rigid motion, and a randomly turned shape
 /// whose centre is over the mesh, up to 0.6 above it.
 struct FlatScene {
@@ -247,33 +286,17 @@ TEST(TriangleWall, SphereMayMeetKeepsEveryTriangleASphereCanReach) {
   // at a neighbour-list build gives no contact to the sphere moved by up to the slack; and the
   // test drops triangles (the point of it)
   std::mt19937_64 rng(23);
-  auto mesh = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
-  const auto onBoundary = [](const Vec3& a) {
-    return std::abs(std::abs(a.x()) - 3.0) < 1e-12 || std::abs(std::abs(a.y()) - 3.0) < 1e-12;
-  };
-  const auto alongBoundary = [&](const Vec3& a, const Vec3& b) {
-    return onBoundary(a) && onBoundary(b) && (std::abs(a.x() - b.x()) < 1e-12 || std::abs(a.y() - b.y()) < 1e-12);
-  };
-  for (WallTriangle& t : mesh)
-    for (int k = 0; k < 3; ++k) {
-      t.edgeActive[k] = alongBoundary(t.node[k], t.node[(k + 1) % 3]);
-      t.cornerActive[k] = onBoundary(t.node[k]);
-    }
   const double r = 0.5, slack = 0.2;
-  int dropped = 0, checked = 0;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const Vec3 c(uniform(rng, -4, 4), uniform(rng, -4, 4), uniform(rng, -0.8, 0.8));
-    for (const WallTriangle& t : mesh) {
-      if (sphereMayMeet(t, c, r, slack, true)) continue;
-      ++dropped;
-      for (int m = 0; m < 20; ++m) {
-        Vec3 d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-        d *= uniform(rng, 0, slack) / d.norm();
-        ++checked;
-        EXPECT_FALSE(sphereTriangleFrame(c + d, r, t).has_value()) << "at " << c.transpose();
-      }
-    }
-  }
+  int checked = 0;
+  const int dropped = forEachDropped(
+      rng, 2000, [&](const WallTriangle& t, const Vec3& c) { return sphereMayMeet(t, c, r, slack, true); },
+      [&](const Vec3& c, const WallTriangle& t) {
+        for (int m = 0; m < 20; ++m) {
+          ++checked;
+          EXPECT_FALSE(sphereTriangleFrame(c + randomShift(rng, slack), r, t).has_value())
+              << "at " << c.transpose();
+        }
+      });
   EXPECT_GT(dropped, 2000 * 10);  // of 18 triangles, most are out of reach of most spheres
   EXPECT_GT(checked, 0);
 }
@@ -285,42 +308,31 @@ TEST(TriangleWall, PolyhedronMayMeetKeepsEveryTriangleACornerCanReach) {
   // (no prism region) it drops none
   std::mt19937_64 rng(29);
   const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
-  auto mesh = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
-  for (WallTriangle& t : mesh) {
-    ASSERT_TRUE(regionIsPrism(t));
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 m = 0.5 * (t.node[k] + t.node[(k + 1) % 3]);
-      t.edgeActive[k] = std::max(std::abs(m.x()), std::abs(m.y())) > 3.0 - 1e-12;
-      t.cornerActive[k] = std::max(std::abs(t.node[k].x()), std::abs(t.node[k].y())) > 3.0 - 1e-12;
-    }
-  }
   const double r = b.boundingRadius(), slack = 0.2;
-  int dropped = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
-    const Vec3 c(uniform(rng, -4, 4), uniform(rng, -4, 4), uniform(rng, -0.8, 0.8));
-    for (const WallTriangle& t : mesh) {
-      if (polyhedronMayMeet(t, c, r, slack, true)) continue;
-      ++dropped;
-      for (int m = 0; m < 10; ++m) {
-        Vec3 d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
-        d *= uniform(rng, 0, slack) / d.norm();
-        const Body body = placed(b, c + d, randomRotation(rng));
-        const Mat3 R = rotationOf(body);
-        EXPECT_EQ(triangleSprings(body, R, t).vertices, 0) << "at " << c.transpose();
-        if (reachesActiveFeature(body, t)) {
-          const auto feature = triangleFeatureContact(body, R, t);
-          EXPECT_FALSE(feature && feature->colliding()) << "at " << c.transpose();
+  const int dropped = forEachDropped(
+      rng, 1000, [&](const WallTriangle& t, const Vec3& c) { return polyhedronMayMeet(t, c, r, slack, true); },
+      [&](const Vec3& c, const WallTriangle& t) {
+        ASSERT_TRUE(regionIsPrism(t));
+        for (int m = 0; m < 10; ++m) {
+          const Vec3 shifted = c + randomShift(rng, slack);
+          const Body body = placed(b, shifted, randomRotation(rng));
+          const Mat3 R = rotationOf(body);
+          EXPECT_EQ(triangleSprings(body, R, t).vertices, 0) << "at " << c.transpose();
+          if (reachesActiveFeature(body, t)) {
+            const auto feature = triangleFeatureContact(body, R, t);
+            EXPECT_FALSE(feature && feature->colliding()) << "at " << c.transpose();
+          }
         }
-      }
-    }
-  }
+      });
   EXPECT_GT(dropped, 1000 * 8);  // of 18 triangles, most are out of reach of most boxes
   const Vec3 a(0, -1, 0), e(0, 1, 0), f(-1, 0, 0), g(std::cos(0.3), 0, std::sin(0.3));
   const std::array<Vec3, 3> n0{{a, e, f}}, n1{{e, a, g}};
   const WallTriangle creased = meshTriangle(n0, {*triangleNormal(n1), std::nullopt, std::nullopt});
   EXPECT_FALSE(regionIsPrism(creased));
   EXPECT_TRUE(polyhedronMayMeet(creased, Vec3(30, 30, 30), r, slack, true));
-  EXPECT_TRUE(polyhedronMayMeet(mesh[0], Vec3(30, 30, 30), r, slack, false));  // a moving mesh
+  EXPECT_TRUE(polyhedronMayMeet(creased, Vec3(30, 30, 30), r, slack, false));  // a moving mesh
+  const auto flat = flatGrid(3.0, 3, Quat::Identity(), Vec3::Zero());
+  EXPECT_TRUE(polyhedronMayMeet(flat[0], Vec3(30, 30, 30), r, slack, false));
 }
 
 TEST(TriangleWall, DegenerateTriangleHasNoNormal) {
