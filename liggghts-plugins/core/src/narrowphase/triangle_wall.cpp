@@ -51,9 +51,11 @@ double overlapAlong(const std::vector<Vec3>& x, const WallTriangle& t, const Vec
 }
 
 /// The axis of least overlap among the triangle normal (n, towards the particle), the
-/// particle's face normals and the edge-edge cross products (separating-axis theorem).
+/// particle's face normals and the edge-edge cross products (separating-axis theorem); the
+/// first axis of overlap <= `separated` found, if any (then the least is no larger: the
+/// pair is apart, which is all the caller asks).
 Axis leastOverlapAxis(const Body& particle, const Mat3& R, const std::vector<Vec3>& x,
-                      const WallTriangle& t, const Vec3& n) {
+                      const WallTriangle& t, const Vec3& n, double separated) {
   const Vec3& c = particle.pose.position;
   const Vec3 centroid = (t.node[0] + t.node[1] + t.node[2]) / 3.0;
   Axis best;
@@ -66,8 +68,12 @@ Axis leastOverlapAxis(const Body& particle, const Mat3& R, const std::vector<Vec
     if (s < best.overlap) best = Axis{a, s};
   };
   best = Axis{n, overlapAlong(x, t, n)};
-  for (const Vec3& m : particle.shape->faceNormals()) consider(R * m);
+  for (const Vec3& m : particle.shape->faceNormals()) {
+    if (best.overlap <= separated) return best;
+    consider(R * m);
+  }
   for (const auto& e : particle.shape->edges()) {
+    if (best.overlap <= separated) return best;
     const Vec3 d = R * (particle.shape->vertices()[e[1]] - particle.shape->vertices()[e[0]]);
     for (int k = 0; k < 3; ++k) consider(d.cross(t.node[(k + 1) % 3] - t.node[k]));
   }
@@ -286,7 +292,7 @@ std::optional<ContactResult> triangleFeatureContact(const Body& particle, const 
   for (int k = 0; k < static_cast<int>(particle.shape->vertices().size()); ++k)
     x.push_back(vertexWorld(particle, R, k));
   const Vec3 n = normalTowards(t, particle.pose.position);
-  const Axis axis = leastOverlapAxis(particle, R, x, t, n);
+  const Axis axis = leastOverlapAxis(particle, R, x, t, n, tolerance);
   ContactResult r;
   r.normal = axis.a;
   r.overlap = axis.overlap;
@@ -349,6 +355,19 @@ bool sphereMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
     if (t.edgeActive[k] && (c - closestOnEdge(t, k, c)).norm() < reach) return true;
   }
   return false;
+}
+
+bool regionIsPrism(const WallTriangle& t) {
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(t.sideNormal[k].dot(t.normal)) <= 1e-12)) return false;
+  return true;
+}
+
+bool polyhedronMayMeet(const WallTriangle& t, const Vec3& c, double r, double slack,
+                       bool fixedRegions) {
+  if (!fixedRegions || !regionIsPrism(t)) return true;
+  // a side plane tilted by rounding (<= 1e-12) widens the prism by as much times the depth
+  return distanceToTriangle(t, c) < (r + slack) * (1.0 + 1e-9);
 }
 
 std::optional<PlaneWall> sphereTriangleFrame(const Vec3& c, double r, const WallTriangle& t) {
