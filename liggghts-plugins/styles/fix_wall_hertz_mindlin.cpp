@@ -515,7 +515,7 @@ void FixWallHertzMindlin::meshPostForce() {
       const auto result = idem::contact::contactLaw(options_.tangential, c.contact.kinematics,
                                                     materials_.pair(type[i], c.materialType),
                                                     record, update->dt, !update->setupflag);
-      result.history.toArray(record);
+      idem::contact::storeHistory(options_.tangential, result.history, record);
       const Vec3 force = result.normalForce + result.tangentialForce;
       applyToAtom(i, force, c.contact.leverI.cross(force));
       const auto& cand = mesh_->candidate(c.candidate);

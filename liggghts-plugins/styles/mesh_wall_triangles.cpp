@@ -158,6 +158,7 @@ void MeshWallTriangles::markInUse() {
   read_.assign(meshes_.size(), {});
   sided_.assign(meshes_.size(), {});
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    if (!moves_[m]) continue;  // a mesh that does not move is read at listings only
     std::vector<char> sided(triangles_[m].size(), 0), read(triangles_[m].size(), 0);
     for (const Candidate& c : candidates_)
       if (c.mesh == static_cast<int>(m)) sided[c.tri] = read[c.tri] = 1;

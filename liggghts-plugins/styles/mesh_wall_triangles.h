@@ -75,8 +75,8 @@ class MeshWallTriangles : protected Pointers {
   void buildTriangles(int m, bool topology);
   void readTriangle(int m, int i);   // nodes, active edges and corners, normal
   void sidePlanes(int m, int i);     // from its neighbours' normals (read before)
-  /// Those of the candidates (sided_) and their neighbours (read_), per mesh: the triangles a
-  /// moving mesh brings up to date between listings.
+  /// Those of the candidates (sided_) and their neighbours (read_), per moving mesh: the
+  /// triangles it brings up to date between listings (empty for a mesh that does not move).
   void markInUse();
   void refreshInUse(int m);
   std::vector<std::vector<int>> read_, sided_;
