@@ -67,8 +67,10 @@ ckpt_fail() { echo "idem-run: $*" >&2; exit 2; }
 plan_checkpoints() {
     CKPT_DIR="${CKPT_DIR:-$CASE/checkpoints}"
     [[ "$CKPT_DIR" = /* ]] || CKPT_DIR="$PWD/$CKPT_DIR"
+    local complete=""  # the newest complete checkpoint, for a run that does not --resume
+    [ "$RESUME" = 1 ] || complete="$(newest_complete_checkpoint)"
     if [ "$RESUME" = auto ]; then  # --resume-or-start
-        if [ -n "$(newest_complete_checkpoint)" ]; then RESUME=1; else RESUME=0; fi
+        if [ -n "$complete" ]; then RESUME=1; else RESUME=0; fi
     fi
     DT_CFD="$(cd "$CFD" && foamDictionary -entry deltaT -value system/controlDict 2>/dev/null)"
     if [ -n "$CKPT_EVERY" ]; then
@@ -78,7 +80,7 @@ plan_checkpoints() {
             printf "%d", t / dt + 0.5 }')" || ckpt_fail "--checkpoint-every needs a positive time in seconds, got '$CKPT_EVERY'"
         [ "$n" -ge 1 ] || ckpt_fail "--checkpoint-every $CKPT_EVERY is shorter than the CFD time step $DT_CFD s"
         if [ "$RESUME" = 0 ] && [ -n "$(checkpoints_newest_first)" ]; then
-            [ -z "$(newest_complete_checkpoint)" ] ||
+            [ -z "$complete" ] ||
                 ckpt_fail "$CKPT_DIR holds checkpoints of an earlier run: resume it with --resume, or remove them (rm -r $CKPT_DIR/ckpt.*)"
             remove_incomplete_checkpoints  # nothing to resume from: a run killed before its first was complete
         fi
