@@ -1,4 +1,5 @@
-# Shared by integration tests' run.sh (this folder has no run.sh: not a test itself).
+# Shared by integration tests' run.sh (this folder has no run.sh: not a test itself; checks.py is the
+# same for their Python checks).
 #   source "$here/../check_lib/checks.sh"
 #   enter_scratch_dir              # a new temporary directory, removed at exit, made current
 #   check $(( cond )) "what was compared with what"

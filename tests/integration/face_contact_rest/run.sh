@@ -43,13 +43,9 @@ run 1 grain "${grain[@]}"
 run 1 box_exact "${box[@]}" DET=exact
 run 2 box_exact_np2 "${box[@]}" DET=exact
 run 1 grain_exact "${grain[@]}" DET=exact
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import numpy as np
-fails = 0
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text)
-    fails += not ok
+from checks import check, report
 def motion(name):
     return np.loadtxt(name + ".motion", skiprows=1)
 def shift(d, t1=0.5, t2=1.0, span=0.05):
@@ -78,6 +74,5 @@ check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
 s, v = shift(motion("grain_exact"))
 print(f"info detection exact: the 25-corner grain moves {s:.2e} m from t = 0.5 to 1.0 s "
       f"(max |v_x| {v:.1e} m/s; measured, not checked)")
-print("face_contact_rest: " + ("all checks passed" if fails == 0 else f"{fails} check(s) failed"))
-raise SystemExit(1 if fails else 0)
+report("face_contact_rest")
 PY

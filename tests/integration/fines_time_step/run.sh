@@ -27,13 +27,9 @@ for run in "main:$dt" "coarse:2.0e-5"; do
   "$exe" -in "$here/in.load" -var DT "$step" -log none > "$name.out" 2>&1 \
     || { tail "$name.out"; echo "FAIL: $name (dt $step) did not run"; exit 1; }
 done
-/usr/bin/python3 - "$dt" <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - "$dt" <<'PY'
 import math, sys
-fails = 0
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text)
-    fails += not ok
+from checks import check, report
 def series(name):
     rows, on = [], False
     for line in open(name + ".out"):
@@ -71,5 +67,5 @@ check(kept < 4 or worst[2] > e0 * (1 + 1e-9),
 warned = lambda name: any("WARNING: fix nve/polyhedron: time step" in l for l in open(name + ".out"))
 check(warned("coarse"), "coarse: fix nve/polyhedron warns that 2e-5 s exceeds 20 % of the Rayleigh time")
 check(not warned("main") or dt > 0.2 * TR, f"main: no time-step warning at {dt:.3g} s")
-sys.exit(1 if fails else 0)
+report("fines_time_step")
 PY

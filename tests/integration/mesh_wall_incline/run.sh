@@ -22,15 +22,11 @@ for th in 10 25; do
   run 2 "$here/in.incline" mesh2_$th $th
   run 1 in.plane plane_$th $th
 done
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import math, sys
 import numpy as np
 G, mu, tset = 9.81, 0.3, 0.05
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 def load(tag):
     return np.loadtxt(tag + ".motion", skiprows=1)
 for th in (10, 25):
@@ -58,6 +54,5 @@ for th in (10, 25):
     fz = m1[s, 6].mean()
     weight = 2650 * 1e-6 * G * math.cos(r)
     check(abs(-fz / weight - 1) < 1e-3, f"theta={th}: the mesh carries the weight's normal part (f_floor[3] = {-fz:.6g} N vs {weight:.6g} N)")
-print(f"mesh_wall_incline: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_incline")
 PY

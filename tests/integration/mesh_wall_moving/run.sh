@@ -30,14 +30,10 @@ sed -e 's/^fix mesh .*$//' -e 's/^fix mv .*$//' \
     "$here/in.bounce" > in.plane
 mpirun --allow-run-as-root --oversubscribe -np 1 "$exe" -in in.plane -var WALL polyhedron -var SHAPE cube -var E 0.5 \
   -var VX 0.1 -var VY 0.05 -var VZ -0.2 -log none -echo none > cubeplane.out 2>&1 || { echo "FAIL: cubeplane"; exit 1; }
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import math, sys
 import numpy as np
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 def velocities(tag):
     got = {}
     for line in open(tag + ".out"):
@@ -71,6 +67,5 @@ print(f"     (cube face-first: normal rebound in the mesh frame {ratio:.4f} with
 for one, two in (("sphere1", "sphere2"), ("cube1", "cube2")):
     same = np.array_equal(velocities(one)[1], velocities(two)[1])
     check(same, f"{one} / {two}: 1 and 2 MPI ranks give the same rebound velocity")
-print(f"mesh_wall_moving: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_moving")
 PY

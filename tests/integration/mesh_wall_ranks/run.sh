@@ -22,14 +22,10 @@ for scene in spheres polyhedra; do
       || { echo "FAIL: $scene on $np ranks did not run"; tail -5 "${scene}_$np.out"; exit 1; }
   done
 done
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import math, sys
 import numpy as np
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 c, s = math.cos(math.radians(15)), math.sin(math.radians(15))
 start = {1: 0.05 * c, 2: 0.03 * c, 3: 0.01 * c}
 for scene in ("spheres", "polyhedra"):
@@ -52,6 +48,5 @@ for scene in ("spheres", "polyhedra"):
     check(np.array_equal(f[1], f[2]), f"{scene}: 1 and 2 MPI ranks give the same mesh force (the ghost triangles' shares summed on the owners)")
     log = open(f"{scene}_2.out").read()
     check("on 2 procs" in log and "Lost atoms" not in log, f"{scene}: the 2-rank run ran on 2 procs, no atom lost")
-print(f"mesh_wall_ranks: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_ranks")
 PY

@@ -19,14 +19,10 @@ run() {  # tag ranks input
 run mesh1 1 "$here/in.roll"
 run mesh2 2 "$here/in.roll"
 run plane 1 in.plane
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import sys
 import numpy as np
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 state = {tag: np.loadtxt(f"{tag}.txt", skiprows=9) for tag in ("mesh1", "mesh2", "plane")}
 x0, x1 = -0.004, state["plane"][1]
 check(x1 > 0.004 and x1 - x0 > 0.01, f"the sphere crossed {1000*(x1 - x0):.1f} mm of the floor, over x = 0 and two lines of triangles")
@@ -35,6 +31,5 @@ check(abs(np.hypot(*v) - 0.002 * np.hypot(*w)) < 1e-3 * np.hypot(*v), f"it rolls
 for tag in ("mesh1", "mesh2"):
     dev = np.abs(state[tag] - state["plane"]).max()
     check(np.array_equal(state[tag], state["plane"]), f"{tag}: the same state as on the primitive plane, to the bit (max |diff| {dev:.1e})")
-print(f"mesh_wall_rolling: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_rolling")
 PY

@@ -38,14 +38,10 @@ for kind in sphere polyhedron; do
       > "${kind}_$np.out" 2>&1 || { echo "FAIL: $kind on $np ranks did not run"; tail -5 "${kind}_$np.out"; exit 1; }
   done
 done
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import sys
 import numpy as np
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 for kind in ("sphere", "polyhedron"):
     one = np.loadtxt(f"{kind}_1/com.txt", skiprows=1)
     two = np.loadtxt(f"{kind}_2/com.txt", skiprows=1)
@@ -57,6 +53,5 @@ for kind in ("sphere", "polyhedron"):
     check(dev < 1e-6, f"{kind}: 1 and 2 MPI ranks give the same motion of the bed (max |diff| {dev:.1e} m < 1e-6)")
     lost = [l for l in open(f"{kind}_1.out").read().splitlines() if "Lost atoms" in l]
     check(not lost, f"{kind}: no atom lost")
-print(f"mesh_wall_rotating: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_rotating")
 PY

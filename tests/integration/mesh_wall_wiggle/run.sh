@@ -42,14 +42,10 @@ run() {  # tag ranks wall shape
 run sphere1 1 hertz/mindlin sphere
 run sphere2 2 hertz/mindlin sphere
 run spherep 1 polyhedron mixed
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import math, sys
 import numpy as np
-fails = 0
-def check(ok, what):
-    global fails
-    print(("ok   " if ok else "FAIL ") + what)
-    fails += not ok
+from checks import check, report
 T, e = 0.1, 0.5
 N1 = round((T - 0.003) / 1e-5)  # steps of 1e-5 s before the traced steps of 1e-6 s
 time = lambda step: N1 * 1e-5 + (step - N1) * 1e-6
@@ -78,6 +74,5 @@ for tag in ("sphere1", "sphere2", "spherep"):
     check(abs(fixed / e - 1) > 0.05, f"{tag}: the ground-frame ratio {fixed:.4f} differs from e (the wiggle velocity is in the contact)")
 one, two = trace("sphere1")[1], trace("sphere2")[1]
 check(np.array_equal(one, two), f"sphere1 / sphere2: 1 and 2 MPI ranks give the same rebound velocity ({np.abs(one - two).max():.1e})")
-print(f"mesh_wall_wiggle: {fails} failed")
-sys.exit(1 if fails else 0)
+report("mesh_wall_wiggle")
 PY

@@ -20,14 +20,9 @@ run fast_elastic_np2 2 fast 1.0 0.0
 run fast_friction 1 fast 0.5 0.3
 run exact_elastic 1 exact 1.0 0.0
 run exact_friction 1 exact 0.5 0.3
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import sys
-fails = passes = 0
-def check(ok, text):
-    global fails, passes
-    print(("ok   " if ok else "FAIL ") + text)
-    if ok: passes += 1
-    else: fails += 1
+from checks import check, report
 def thermo(name):
     rows = []
     for l in open(name + ".out"):
@@ -71,6 +66,5 @@ for name in ("fast_elastic", "fast_friction", "exact_elastic", "exact_friction")
 a, b = dump("fast_elastic")[-1], dump("fast_elastic_np2")[-1]
 check(abs(a[0][5] - 1.0) > 0.1, f"fast_elastic: the bodies collided (vx of body 1: 1.0 -> {a[0][5]:.4f})")
 check(max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb)) == 0.0, "fast_elastic: 1 and 2 MPI ranks give identical states")
-print(f"polyhedron_collision: {passes} passed, {fails} failed")
-sys.exit(1 if fails else 0)
+report("polyhedron_collision")
 PY

@@ -22,13 +22,9 @@ for entry in "${shapes[@]}"; do
   "$exe" -in "$here/in.drop" -var SHAPE "$spec" -var V 5.0 -var DET fast -var OUT "$name" -log none \
       > "$name.out" 2>&1 || { tail "$name.out"; echo "FAIL: $name did not run"; exit 1; }
 done
-/usr/bin/python3 - "${shapes[@]}" <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - "${shapes[@]}" <<'PY'
 import glob, math, sys
-fails = passes = 0
-def check(ok, text):
-    global fails, passes
-    print(("ok   " if ok else "FAIL ") + text)
-    passes, fails = passes + ok, fails + (not ok)
+from checks import check, report
 for entry in sys.argv[1:]:
     name = entry.split("|")[0]
     rows = []
@@ -62,6 +58,5 @@ for entry in sys.argv[1:]:
     dump = open(name).read().split("ITEM: TIMESTEP")[-1].split("ITEM: ATOMS")[1].strip().splitlines()[1:]
     atoms = {int(l.split()[0]): list(map(float, l.split()[1:])) for l in dump}
     check(atoms[3][5] > 0 and atoms[3][2] > atoms[2][2], f"{name}: the fine grain bounced off the coarse one (vz = {atoms[3][5]:+.3f} m/s, above it)")
-print(f"polyhedron_extremes: {passes} passed, {fails} failed")
-sys.exit(1 if fails else 0)
+report("polyhedron_extremes")
 PY

@@ -18,13 +18,9 @@ run() {  # run NAME NP DET
 }
 run np1 1 fast
 run np2 2 fast
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import glob, math, sys
-fails = passes = 0
-def check(ok, text):
-    global fails, passes
-    print(("ok   " if ok else "FAIL ") + text)
-    passes, fails = passes + ok, fails + (not ok)
+from checks import check, report
 res = {}
 for name in ("np1", "np2"):
     line = next(l for l in open(name + ".out") if l.startswith("RESULT"))
@@ -84,6 +80,5 @@ key = lambda net: sorted((int(c[9]), int(c[10])) for c in net)
 check(key(contacts("np1")) == key(contacts("np2")), "1 and 2 ranks list the same contacts, each once")
 dz = res["np2"]["zcm"] / res["np1"]["zcm"] - 1
 check(abs(dz) < 0.02, f"1 vs 2 ranks: centre-of-mass height {res['np1']['zcm']:.5f} vs {res['np2']['zcm']:.5f} m ({dz:+.2%}, limit 2%)")
-print(f"polyhedron_packing: {passes} passed, {fails} failed")
-sys.exit(1 if fails else 0)
+report("polyhedron_packing")
 PY

@@ -27,7 +27,7 @@ run() {  # run NP KIND DASHPOT
 }
 poly="$(run 1 polyhedron effective)"; poly2="$(run 2 polyhedron effective)"; sphere="$(run 1 sphere -)"
 corners="$(run 1 polyhedron corners)"; corners2="$(run 2 polyhedron corners)"
-/usr/bin/python3 - "$here/../../../validation/contact/analyse.py" "$poly" "$poly2" "$sphere" "$corners" "$corners2" <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - "$here/../../../validation/contact/analyse.py" "$poly" "$poly2" "$sphere" "$corners" "$corners2" <<'PY'
 import importlib.util, math, sys
 # the damped Hertz impact (RK4 of X'' = -X^1.5 - sqrt 5 eta X^0.25 X') and eq. 13 of validation/contact
 spec = importlib.util.spec_from_file_location("contact_analyse", sys.argv[1])
@@ -35,10 +35,8 @@ contact = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(contact)
 e_hertz = contact.damped_hertz_restitution
 eta = contact.tsuji_eta(0.3)
-v0, fails = 0.5, 0
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text); fails += not ok
+v0 = 0.5
+from checks import check, report
 (pw, p2, p3), (qw, q2, q3), (sw, s2, s3), (cw, c2, c3), (dw, d2, d3) = [
     [float(x) for x in a.split()] for a in sys.argv[2:7]]
 want4 = e_hertz(eta * 4 ** (-1 / 3))
@@ -51,6 +49,5 @@ check(abs(cw / v0 - want1) < 1e-3 and (c2, c3) == (p2, p3),
       f"dashpot corners: cube face-first on the plane e = {cw / v0:.5f} against e_H(eta) = {want1:.5f}; face to face unchanged")
 check((cw, c2, c3) == (dw, d2, d3), "dashpot corners: 1 and 2 ranks give the same rebound speeds")
 check((pw, p2, p3) == (qw, q2, q3), f"1 and 2 ranks: the same rebound speeds ({pw!r} {p2!r} {p3!r} / {qw!r} {q2!r} {q3!r})")
-print("polyhedron_restitution: " + ("all checks passed" if not fails else f"{fails} check(s) failed"))
-sys.exit(1 if fails else 0)
+report("polyhedron_restitution")
 PY

@@ -27,13 +27,9 @@ run in.bounce bounce1 1
 run in.bounce bounce2 2
 run in.rest rest1 1
 run in.rest rest2 2
-/usr/bin/python3 - <<'PY'
+PYTHONPATH="$here/../check_lib" /usr/bin/python3 - <<'PY'
 import math, sys
-fails = 0
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text)
-    fails += not ok
+from checks import check, report
 E, nu, rho, g = 1e7, 0.3, 2650.0, 9.81
 Estar = 1 / (2 * (1 - nu**2) / E)                       # eq. 8, same material
 r, edge = 0.002, 0.010
@@ -125,5 +121,5 @@ for name in ("rest1", "rest2"):
               f"{name}: contact at the face centre ({c[0]:.1e}, {c[1]:.1e}) pressing the cube with the sphere's weight ({c[5]:.6e} N vs -{r_['msphere'] * g:.6e} N)")
 d = max(abs(res["rest1"][k] - res["rest2"][k]) for k in ("zcube", "zsphere"))
 check(d < 1e-12, f"rest: 1 and 2 ranks agree to {d:.1e} m")
-sys.exit(1 if fails else 0)
+report("sphere_polyhedron")
 PY

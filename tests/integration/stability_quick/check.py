@@ -8,13 +8,8 @@ src, work = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(src, "validation", "stability"))
 import stability as S  # noqa: E402
 
-fails = 0
-
-
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text)
-    fails += not ok
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "check_lib"))
+from checks import check, report  # noqa: E402
 
 
 def thermo_energy(log):
@@ -85,5 +80,4 @@ print("D: collision at 0.1 T_R: E_end - E_end(0.01 T_R) = %+.2e E0 (the contact 
       % (d["energy_growth_vs_ref"], d["energy_model"]))
 check(d["contact"] == 1 and d["verdict"] == "stable", "D the grains collided and the run is stable (%s %s)" % (d["verdict"], d["criteria"]))
 
-print("stability_quick: %s" % ("PASS" if not fails else "%d check(s) FAILED" % fails))
-sys.exit(1 if fails else 0)
+report("stability_quick")

@@ -1,19 +1,15 @@
 #!/usr/bin/python3
 """Checks of tests/integration/twisting_friction (run.sh says what and why)."""
 import math
+import os
 import sys
 
 import numpy as np
 
 L = float(sys.argv[1])
 G, MU_SPIN = 9.81, 0.5
-fails = 0
-
-
-def check(ok, text):
-    global fails
-    print(("ok   " if ok else "FAIL ") + text)
-    fails += not ok
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "check_lib"))
+from checks import check, report  # noqa: E402
 
 
 def motion(name):
@@ -93,5 +89,4 @@ for name in ("slope_wall_patch", "slope_wall_off", "slope_grain_patch", "slope_g
 a, b = motion("slope_wall_patch"), motion("slope_wall_patch_np2")
 check(a.shape == b.shape and np.abs(a - b).max() <= 1e-12 * np.abs(a).max(),
       f"slope_wall_patch: 1 and 2 ranks give the same motion (max difference {np.abs(a - b).max():.2e})")
-print("twisting_friction: " + ("all checks passed" if fails == 0 else f"{fails} check(s) failed"))
-sys.exit(1 if fails else 0)
+report("twisting_friction")
