@@ -64,6 +64,7 @@ void PairPolyhedronHertzMindlin::beginPairsOf(int i) {
   if (!shapes_->isPolyhedron(i)) return;
   const double* q = shapes_->quaternion(i);
   outerRotation_ = np::rotationOf(np::Quat(q[0], q[1], q[2], q[3]));
+  outerShape_ = &shapes_->scaledShape(i);
   outerAtom_ = i;
 }
 
@@ -77,11 +78,12 @@ bool PairPolyhedronHertzMindlin::contactOf(int a, int b, double* geometryHistory
   double** x = atom->x;
   auto body = [&](int i) {
     np::Body bi;
-    bi.shape = &shapes_->scaledShape(i);
+    const bool outer = i == outerAtom_;
+    bi.shape = outer ? outerShape_ : &shapes_->scaledShape(i);
     const double* q = shapes_->quaternion(i);
     bi.pose.position = toVec3(x[i]);
     bi.pose.orientation = np::Quat(q[0], q[1], q[2], q[3]);
-    if (i == outerAtom_) bi.rotation = &outerRotation_;
+    if (outer) bi.rotation = &outerRotation_;
     return bi;
   };
   np::ContactResult result;

@@ -11,22 +11,41 @@ using Vec4 = Eigen::Vector4d;  // quaternion components (w, x, y, z)
 Vec4 toVec4(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
 Quat toQuat(const Vec4& v) { return Quat(v[0], v[1], v[2], v[3]); }
 
-// Permutation P_k of Miller et al. (2002), eq. 16, applied to a 4-vector.
-Vec4 permute(int k, const Vec4& a) {
-  switch (k) {
-    case 1: return Vec4(-a[1], a[0], a[3], -a[2]);
-    case 2: return Vec4(-a[2], -a[3], a[0], a[1]);
-    default: return Vec4(-a[3], a[2], -a[1], a[0]);
-  }
+// Permutation P_k of Miller et al. (2002), eq. 16, applied to a 4-vector (k a template
+// argument: the sub-steps' axes are fixed, and a switch per sub-step cost a third of it).
+template <int k>
+Vec4 permute(const Vec4& a) {
+  static_assert(k >= 1 && k <= 3, "principal axes 1-3");
+  if constexpr (k == 1) return Vec4(-a[1], a[0], a[3], -a[2]);
+  if constexpr (k == 2) return Vec4(-a[2], -a[3], a[0], a[1]);
+  if constexpr (k == 3) return Vec4(-a[3], a[2], -a[1], a[0]);
 }
 
+}  // namespace
+
+void sinCos(double x, double& s, double& c) {
+  if (std::abs(x) < kSmallAngle) {
+    const double x2 = x * x;
+    s = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0)))));
+    c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 +
+                                                   x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0)))));
+    return;
+  }
+  s = std::sin(x);
+  c = std::cos(x);
+}
+
+namespace {
+
 // Exact free rotation about principal axis k for time dt (Miller et al. eq. 21).
-void rotateAbout(int k, Vec4& p, Vec4& q, const Vec3& moments, double dt) {
-  const Vec4 kq = permute(k, q);
-  const Vec4 kp = permute(k, p);
+template <int k>
+void rotateAbout(Vec4& p, Vec4& q, const Vec3& moments, double dt) {
+  const Vec4 kq = permute<k>(q);
+  const Vec4 kp = permute<k>(p);
   const double inertia = moments[k - 1];
   const double phi = inertia > 0.0 ? p.dot(kq) / (4.0 * inertia) : 0.0;
-  const double c = std::cos(dt * phi), s = std::sin(dt * phi);
+  double s, c;
+  sinCos(dt * phi, s, c);
   p = c * p + s * kp;
   q = c * q + s * kq;
 }
@@ -66,11 +85,11 @@ Quat freeRotation(const Quat& orientation, const Vec3& principalMoments,
   Vec4 q = toVec4(orientation.normalized());
   const Vec3 lBody = orientation.normalized().toRotationMatrix().transpose() * angularMomentum;
   Vec4 p = conjugateMomentum(q, lBody);
-  rotateAbout(3, p, q, principalMoments, 0.5 * dt);
-  rotateAbout(2, p, q, principalMoments, 0.5 * dt);
-  rotateAbout(1, p, q, principalMoments, dt);
-  rotateAbout(2, p, q, principalMoments, 0.5 * dt);
-  rotateAbout(3, p, q, principalMoments, 0.5 * dt);
+  rotateAbout<3>(p, q, principalMoments, 0.5 * dt);
+  rotateAbout<2>(p, q, principalMoments, 0.5 * dt);
+  rotateAbout<1>(p, q, principalMoments, dt);
+  rotateAbout<2>(p, q, principalMoments, 0.5 * dt);
+  rotateAbout<3>(p, q, principalMoments, 0.5 * dt);
   return toQuat(q).normalized();
 }
 

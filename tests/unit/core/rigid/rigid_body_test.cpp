@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace idem::rigid;
 
@@ -127,4 +129,28 @@ TEST(RigidBody, EnergyErrorIsSecondOrderWithoutDrift) {
   const double e1 = maxError(0.02), e2 = maxError(0.01);
   EXPECT_LT(e1, 1e-2);
   EXPECT_NEAR(e1 / e2, 4.0, 1.0);  // halving dt divides the (bounded) error by ~4
+}
+
+// The series of sinCos against libm, in units in the last place, over the small angles (both
+// signs, down to subnormal-free tiny ones and up to the switch) and beyond the switch.
+TEST(RigidBody, SinCosAgreesWithLibmToAnUlp) {
+  auto ulps = [](double a, double b) {
+    const double scale = std::max(std::abs(b), std::numeric_limits<double>::min());
+    return std::abs(a - b) / (scale * std::numeric_limits<double>::epsilon());
+  };
+  double worstSin = 0.0, worstCos = 0.0;
+  for (int k = -20000; k <= 20000; ++k) {
+    for (double x : {k * (1.2 * kSmallAngle / 20000.0), k * 1e-12}) {
+      double s, c;
+      sinCos(x, s, c);
+      if (x != 0.0) worstSin = std::max(worstSin, ulps(s, std::sin(x)));
+      worstCos = std::max(worstCos, ulps(c, std::cos(x)));
+    }
+  }
+  EXPECT_LE(worstSin, 1.0);
+  EXPECT_LE(worstCos, 1.0);
+  double s, c;
+  sinCos(2.5, s, c);  // beyond the switch: libm itself
+  EXPECT_EQ(s, std::sin(2.5));
+  EXPECT_EQ(c, std::cos(2.5));
 }

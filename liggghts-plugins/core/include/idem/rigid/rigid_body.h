@@ -35,6 +35,13 @@ double rotationalEnergy(const Quat& orientation, const Vec3& principalMoments,
 Quat freeRotation(const Quat& orientation, const Vec3& principalMoments,
                   const Vec3& angularMomentum, double dt);
 
+/// sin x and cos x. NO_SQUISH turns a grain by |omega| dt per step, far below kSmallAngle in
+/// any stable DEM run; there the Taylor series to x^9 and x^10 (truncation below 1e-19 relative)
+/// cost a tenth of libm's sin and cos, which were a tenth of a polyhedron's integration step.
+/// Larger angles go to libm.
+constexpr double kSmallAngle = 0.0625;
+void sinCos(double x, double& s, double& c);
+
 /// The paper's eq. 15: rotation matrix for angle theta about unit axis u.
 Eigen::Matrix3d axisAngle(const Vec3& axis, double theta);
 
