@@ -37,8 +37,8 @@ Quat freeRotation(const Quat& orientation, const Vec3& principalMoments,
 
 /// sin x and cos x. NO_SQUISH turns a grain by |omega| dt per step, far below kSmallAngle in
 /// any stable DEM run; there the Taylor series to x^9 and x^10 (truncation below 1e-19 relative)
-/// cost a tenth of libm's sin and cos, which were a tenth of a polyhedron's integration step.
-/// Larger angles go to libm.
+/// take a third of the instructions of libm's sincos, which was a third of nve/polyhedron's
+/// step. Larger angles go to libm.
 constexpr double kSmallAngle = 0.0625;
 void sinCos(double x, double& s, double& c);
 
