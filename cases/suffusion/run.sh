@@ -18,7 +18,11 @@
 # simulated seconds into SHAPE/checkpoints, idem-run --checkpoint-every), RESUME (1: resume the
 # stage 3 of every shape of an existing OUTDIR from its latest complete checkpoint, e.g. after a
 # batch limit or a kill; stages 1-2 and the set-up are not redone; give the same SHAPES, SCALE,
-# overrides and CHECKPOINT as the run that is resumed; README "Resuming stage 3").
+# overrides and CHECKPOINT as the run that is resumed; README "Resuming stage 3"), LAST_STAGE
+# (3: all stages; 2: stop after stage 2, i.e. the consolidated skeleton only: no fluid case, no
+# stage 3, its post-processing or the analysis of it; each shape prints a SKELETON line and
+# OUTDIR/analysis/skeletons.md/.csv/.png summarise the skeletons, skeletons/skeletons.py; README
+# "Skeletons of all shapes at medium").
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 out="${1:-$here/output}"; shift || true
@@ -92,6 +96,12 @@ done
 [[ ${#dirs[@]} -gt 0 ]] || { echo "suffusion: SHAPES is empty" >&2; exit 2; }
 [[ "$(printf '%s\n' "${dirs[@]}" | sort | uniq -d)" == "" ]] || { echo "suffusion: a shape appears twice in SHAPES ('$SHAPES')" >&2; exit 2; }
 
+LAST_STAGE="${LAST_STAGE:-3}"
+[[ "$LAST_STAGE" == 2 || "$LAST_STAGE" == 3 ]] || { echo "suffusion: LAST_STAGE must be 2 (stop after the consolidation) or 3 (all stages, the default) (got '$LAST_STAGE')" >&2; exit 2; }
+if [[ "$LAST_STAGE" == 2 ]]; then
+  [[ "${SPLIT_POLY:-1}" == 1 ]] || { echo "suffusion: LAST_STAGE=2 needs SPLIT_POLY=1 (stages 1 and 2 in processes of their own)" >&2; exit 2; }
+  [[ "${RESUME:-0}" == 0 ]] || { echo "suffusion: LAST_STAGE=2 and RESUME=1 do not go together (RESUME continues stage 3)" >&2; exit 2; }
+fi
 RESUME="${RESUME:-0}"; ckpt=()
 [[ "$RESUME" == 0 || "$RESUME" == 1 ]] || { echo "suffusion: RESUME must be 0 or 1 (got '$RESUME')" >&2; exit 2; }
 [[ -z "${CHECKPOINT:-}" ]] || ckpt=(-c "$CHECKPOINT")
@@ -109,7 +119,7 @@ stamp_to="$out/run_info.txt"
 [[ "$RESUME" == 0 ]] || { stamp_to="$out/run_info.resumed.txt"; echo "resumed: see run_info.resumed.txt" >> "$out/run_info.txt"; }
 {
   echo "date (UTC): $(date -u '+%Y-%m-%d %H:%M:%S')"
-  echo "command: SHAPES=\"$SHAPES\" SCALE=$SCALE AR=$AR NP=$NP NP_CFD=${NP_CFD:-1} bash cases/suffusion/run.sh $out $*"
+  echo "command: $( [[ "$LAST_STAGE" == 3 ]] || echo "LAST_STAGE=$LAST_STAGE ")SHAPES=\"$SHAPES\" SCALE=$SCALE AR=$AR NP=$NP NP_CFD=${NP_CFD:-1} bash cases/suffusion/run.sh $out $*"
   echo "repository: $(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')$( [[ -n "$(git --no-optional-locks -C "$here" status --porcelain -- . 2>/dev/null)" ]] && echo ' (cases/suffusion with local changes)')"
   echo "liggghts-idem: $(command -v "$exe" || echo "$exe")"
   echo "idem-run: $idemrun"
@@ -129,6 +139,8 @@ for tok in $SHAPES; do
   start=$(date +%s)
   if [[ "$RESUME" == 0 ]]; then
     rm -rf "$d"; mkdir -p "$d/dem" "$d/results"
+  fi
+  if [[ "$RESUME" == 0 && "$LAST_STAGE" == 3 ]]; then
     cp -r "$here/cfd" "$d/cfd"
     # fluid column and times of this scale
     cat > "$d/cfd/system/meshDims" <<EOF
@@ -145,6 +157,8 @@ EOF
     if [[ "$shape" == polyhedron ]]; then
       (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
     fi
+  fi
+  if [[ "$RESUME" == 0 ]]; then
     # the DEM input that idem-run starts: this run's variables, then the scene
     {
       echo "# written by cases/suffusion/run.sh (SCALE=$SCALE SHAPE=$shape AR=$ar)"
@@ -176,6 +190,11 @@ EOF
   else
     [[ -f "$d/idem-run.txt" ]] && mv "$d/idem-run.txt" "$d/idem-run.before-resume.txt"
   fi
+  if [[ "$LAST_STAGE" == 2 ]]; then
+    t="$d/results/timing.txt"
+    echo "SKELETON $name: stages 1-2 only (LAST_STAGE=2) wall_time=$(( $(date +%s) - start )) s (stage 1 $(stage_time "$t" 1) s, stage 2 $(stage_time "$t" 2) s)"
+    continue
+  fi
   bash "$idemrun" -q -n "$NP" -m "${NP_CFD:-1}" "${ckpt[@]}" "$d" > "$d/idem-run.txt" 2>&1 \
     || { tail -40 "$d/idem-run.txt"; echo "suffusion: coupled stage failed for $shape (logs: $d/dem/log.liggghts, $d/cfd/log.idemFoam)" >&2; exit 1; }
   [[ "$split" == 1 ]] || grep -a -E "^(STAGE[12]|WARNING: suffusion stage [12])" "$d/dem/log.liggghts"
@@ -191,6 +210,11 @@ EOF
   echo "$summary wall_time=$(( $(date +%s) - start )) s (stage 1 $(stage_time "$t" 1) s, stage 2 $(stage_time "$t" 2) s, stage 3 $(stage_time "$t" 3) s)"
 done
 echo "load average at the end of the runs: $(cut -d' ' -f1-3 /proc/loadavg); wall time of the runs: $(( $(date +%s) - t_run )) s" >> "$out/run_info.txt"
+if [[ "$LAST_STAGE" == 2 ]]; then  # the skeletons only (skeletons/skeletons.py)
+  /usr/bin/python3 "$here/skeletons/skeletons.py" "$out" --out "$out/analysis" \
+    || echo "suffusion: the skeleton summary failed (cases/suffusion/skeletons/skeletons.py $out)" >&2
+  exit 0
+fi
 /usr/bin/python3 "$here/analysis/suffusion_analysis.py" "$out" --shapes "${dirs[@]}"
 # where the time went, and the paper scale's cost estimated from it (analysis/cost.md)
 /usr/bin/python3 "$here/analysis/cost.py" "$out" --quiet --shapes "${dirs[@]}" \
