@@ -120,12 +120,14 @@ def section_area(sec):
     return 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
-def section_volume(grain):
-    """Integral of the section area over height. Between consecutive vertex heights the area of
-    a convex polyhedron's section is a quadratic in h (a sphere's on its whole height), so the
-    two-point Gauss-Legendre rule on each interval (exact up to cubics, and evaluated inside the
-    interval, away from horizontal faces) gives it exactly."""
-    zs = np.array([grain["zmin"], grain["zmax"]]) if grain["kind"] == "sphere" else np.unique(grain["vertices"][:, 2])
+def section_volume(grain, lo=-np.inf, hi=np.inf):
+    """Integral of the section area over height (the grain's volume between the planes z = lo and
+    z = hi). Between consecutive vertex heights the area of a convex polyhedron's section is a
+    quadratic in h (a sphere's on its whole height), so the two-point Gauss-Legendre rule on each
+    interval (exact up to cubics, and evaluated inside the interval, away from horizontal faces)
+    gives it exactly; lo and hi split an interval into two such pieces."""
+    zs = np.array([grain["zmin"], grain["zmax"]]) if grain["kind"] == "sphere" else grain["vertices"][:, 2]
+    zs = np.unique(np.clip(zs, lo, hi))
     g = 0.5 / np.sqrt(3.0)
     vol = 0.0
     for a, b in zip(zs[:-1], zs[1:]):

@@ -27,12 +27,15 @@ def read_vars(path):
 
 
 def skeleton_summary(results):
-    """The consolidated skeleton of a run's results/ (end of stage 2): porosity, height [m] and
-    contacts per grain (each contact of contacts_stage2.txt counted for both grains)."""
+    """The consolidated skeleton of a run's results/ (end of stage 2): porosity, height [m],
+    grains, grain-grain contacts (contacts_stage2.txt lists each once; wall contacts are not
+    listed), contacts per grain (contacts / grains) and the coordination number (2 x contacts /
+    grains: each contact counted for both of its grains)."""
     v = read_vars(os.path.join(results, "stage2.vars"))
     grains = len(read_dump(os.path.join(results, "skeleton.dump"))["id"])
     contacts = len(read_dump(os.path.join(results, "contacts_stage2.txt"))["c_contacts[10]"])
-    return {"porosity": v["POROSITY"], "height_m": v["zPlate"], "contacts_per_grain": 2.0 * contacts / grains}
+    return {"porosity": v["POROSITY"], "height_m": v["zPlate"], "grains": grains, "contacts": contacts,
+            "contacts_per_grain": contacts / grains, "coordination_number": 2.0 * contacts / grains}
 
 
 def read_timeseries(path):

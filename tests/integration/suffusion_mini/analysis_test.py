@@ -15,11 +15,20 @@ CTest integration.suffusion_analysis, a few seconds):
     area integrated over height equals the volume (qhull's, independent) to 1e-9; an empty
     section is one pore of area pi R^2 (raster, within 1 %), Feret ratio ~ 1 and the form factor
     of a rasterised disc (0.88-0.95: the marching-squares contour is ~5 % longer than the circle);
-    a square grain of 10 mm rasterises to 100 mm^2 within one pixel row.
+    a square grain of 10 mm rasterises to 100 mm^2 within one pixel row; a sphere and the cube cut
+    by a slab (section_volume with bounds) give the spherical segment's pi h^2 (3 r - h) / 3 and the
+    cube's share of the slab;
+ 4. skeletons (cases/suffusion/skeletons/skeletons.py): on synthetic stage-2 files of 6 grains and
+    5 contacts, contacts per grain 5/6 and coordination number 10/6 (suffusion_io.skeleton_summary),
+    rattlers (grains with < 2 contacts) and the mechanical coordination number (2C - N1) / (N - N0 - N1)
+    counted by hand; the spread over seeds against numpy (mean, min, max, sample sd); the ordering
+    of porosities and the pairs swapped against a reference order; run.sh stops on a bad LAST_STAGE
+    with a message naming the accepted values.
 Tolerances: sampling noise of N draws ~ 1/sqrt(N); N = 40000 gives ~0.01 on alpha.
 """
 import math
 import os
+import subprocess
 import sys
 import tempfile
 
@@ -164,5 +173,51 @@ area = solid.sum() * pixel ** 2
 check(abs(area - 1e-4) < 4 * 0.01 * pixel, "10 mm square grain: raster area %.4g m2 (want 1e-4 within one pixel row)" % area)
 pp, _ = ps.pores(solid, domain, pixel)
 check(len(pp) == 1, "one grain in the middle: the pore around it is one (%d)" % len(pp))
+
+sphere = grains[-1]
+for lo, hi in ((-1.0, 5e-4), (1e-3, 1.0), (-5e-4, 5e-4)):
+    h_lo, h_hi = max(lo, -2e-3) + 2e-3, min(hi, 2e-3) + 2e-3  # heights above the sphere's bottom
+    want = math.pi / 3 * (h_hi ** 2 * (6e-3 - h_hi) - h_lo ** 2 * (6e-3 - h_lo))
+    got = ps.section_volume(sphere, lo, hi)
+    check(abs(got / want - 1) < 1e-12, "sphere between z = %g and %g: %.6g m3 (segment formula %.6g)" % (lo, hi, got, want))
+got = ps.section_volume(grains[20], 0.001, 0.0025)
+check(abs(got - 0.004 ** 2 * 0.0015) < 1e-18, "cube between z = 1 and 2.5 mm: %.6g m3 (want 2.4e-08)" % got)
+
+# ---- 4. skeletons ------------------------------------------------------------------------------
+sys.path.insert(0, os.path.join(HERE, "../../../cases/suffusion/skeletons"))
+import skeletons as sk  # noqa: E402
+from suffusion_io import skeleton_summary  # noqa: E402
+
+res = os.path.join(tmp, "results")
+os.makedirs(res)
+os.rename(os.path.join(tmp, "contacts.txt"), os.path.join(res, "contacts_stage2.txt"))
+os.rename(os.path.join(tmp, "grains.dump"), os.path.join(res, "skeleton.dump"))
+with open(os.path.join(res, "stage2.vars"), "w") as fh:
+    fh.write("variable zPlate equal 0.07\nvariable POROSITY equal 0.38\n")
+k = skeleton_summary(res)
+check(k["grains"] == 6 and k["contacts"] == 5 and abs(k["contacts_per_grain"] - 5 / 6) < 1e-15
+      and abs(k["coordination_number"] - 10 / 6) < 1e-15,
+      "skeleton_summary: %d grains, %d contacts, %.4f contacts per grain, coordination number %.4f (want 6, 5, 5/6, 10/6)"
+      % (k["grains"], k["contacts"], k["contacts_per_grain"], k["coordination_number"]))
+# the chain 1-2-3-4-5-6 (contacts k, k+1) with grain 7 alone: ends 1 and 6 have one contact, 7 none
+chain = dict(id1=np.arange(1, 6), id2=np.arange(2, 7))
+r, zm = sk.coordination(chain, range(1, 8))
+check(r == 3 and abs(zm - (2 * 5 - 2) / (7 - 1 - 2)) < 1e-15,
+      "rattlers of a 6-grain chain and a lone grain: %d (want 3), mechanical coordination %.3f (want 8/4 = 2)" % (r, zm))
+x = [0.391, 0.385, 0.402, 0.388]
+n, m, lo, hi, sd = sk.spread(x)
+check(n == 4 and abs(m - np.mean(x)) < 1e-15 and lo == min(x) and hi == max(x) and abs(sd - np.std(x, ddof=1)) < 1e-15,
+      "spread of 4 porosities: mean %.4f, %.3f-%.3f, sd %.5f (numpy: %.5f)" % (m, lo, hi, sd, np.std(x, ddof=1)))
+ours = {"sphere": 0.39, "AR 0.5": 0.35, "AR 1.0": 0.36, "AR 2.0": 0.34}
+paper = {"sphere": 0.394, "AR 0.5": 0.367, "AR 1.0": 0.381, "AR 2.0": 0.343}
+check(sk.ordering(ours) == ["sphere", "AR 1.0", "AR 0.5", "AR 2.0"] and sk.swapped_pairs(ours, paper) == []
+      and sk.swapped_pairs(dict(ours, **{"AR 2.0": 0.355}), paper) == [("AR 0.5", "AR 2.0")],
+      "ordering of the means and the pairs swapped against the paper's order")
+run_sh = os.path.join(HERE, "../../../cases/suffusion/run.sh")
+env = dict(os.environ, LAST_STAGE="2-3", IDEM_RUN=os.path.join(HERE, "../../../foam-coupler/launcher/idem-run"))
+p = subprocess.run(["bash", run_sh, os.path.join(tmp, "bad")], env=env, capture_output=True, text=True, timeout=60)
+check(p.returncode == 2 and "LAST_STAGE must be 2" in p.stderr and "(got '2-3')" in p.stderr
+      and not os.path.exists(os.path.join(tmp, "bad", "run_info.txt")),
+      "run.sh LAST_STAGE=2-3: exit %d, %r (want 2 and the accepted values, nothing run)" % (p.returncode, p.stderr.strip()))
 
 sys.exit(0 if ok else 1)

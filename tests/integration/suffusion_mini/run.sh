@@ -223,7 +223,7 @@ def check(good, text):
     ok &= bool(good)
     print("%-4s %s" % ("ok" if good else "FAIL", text))
 sa, sb = skeleton_summary(sys.argv[1]), skeleton_summary(sys.argv[2])
-for q, sd in (("porosity", 0.0019), ("height_m", 9.7e-5), ("contacts_per_grain", 0.073)):
+for q, sd in (("porosity", 0.0019), ("height_m", 9.7e-5), ("coordination_number", 0.073)):
     tol = 4 * math.sqrt(2) * sd
     check(abs(sa[q] - sb[q]) <= tol, "2+2 ranks: skeleton %s %.6g vs %.6g on 1+1 (tol %.2g = 4 sd x sqrt 2 of the seed spread)" % (q, sb[q], sa[q], tol))
 a, b = rows(sys.argv[1]), rows(sys.argv[2])

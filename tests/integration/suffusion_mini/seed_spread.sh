@@ -1,8 +1,8 @@
 #!/bin/bash
 # How much the consolidated mini skeleton (spheres, stages 1-2 of cases/suffusion) varies from
 # one packing of the same grading to another: stages 1-2 with N insertion seeds (SEED), one rank,
-# then the mean and standard deviation of the porosity, the skeleton height and the contacts per
-# grain. This is the yardstick of run.sh's 1+1 vs 2+2 ranks check: split across x, each rank
+# then the mean and standard deviation of the porosity, the skeleton height and the coordination
+# number (2 x grain-grain contacts / grains). This is the yardstick of run.sh's 1+1 vs 2+2 ranks check: split across x, each rank
 # inserts its own part of a layer, so 2 ranks build another packing, not a rounded copy.
 #   bash tests/integration/suffusion_mini/seed_spread.sh [N (8)] [WORKDIR]
 # LIGGGHTS_IDEM: the executable (default liggghts-idem on PATH). About 15 s per seed, idle.
@@ -33,11 +33,11 @@ from suffusion_io import skeleton_summary
 rows = []
 for d in sorted(glob.glob(os.path.join(sys.argv[1], "seed*"))):
     k = skeleton_summary(d)
-    rows.append((os.path.basename(d)[4:], k["porosity"], k["height_m"], k["contacts_per_grain"]))
-print("%-10s %10s %12s %18s" % ("seed", "porosity", "height_m", "contacts_per_grain"))
+    rows.append((os.path.basename(d)[4:], k["porosity"], k["height_m"], k["coordination_number"]))
+print("%-10s %10s %12s %19s" % ("seed", "porosity", "height_m", "coordination_number"))
 for r in rows:
-    print("%-10s %10.5f %12.6f %18.4f" % r)
-for name, k in (("porosity", 1), ("height_m", 2), ("contacts_per_grain", 3)):
+    print("%-10s %10.5f %12.6f %19.4f" % r)
+for name, k in (("porosity", 1), ("height_m", 2), ("coordination_number", 3)):
     x = [r[k] for r in rows]
     print("%-18s mean %.6g  sd %.3g  (n %d)" % (name, st.mean(x), st.stdev(x), len(x)))
 EOF
