@@ -155,7 +155,7 @@ def grading(diameters, masks):
     return out
 
 
-def _stage_walls(res):
+def stage_walls(res):
     """Wall seconds of stages 1-3 from results/timing.txt (nan where missing)."""
     t = {}
     path = os.path.join(res, "timing.txt")
@@ -167,7 +167,7 @@ def _stage_walls(res):
     return [t.get("stage%d_end" % k, float("nan")) - t.get("stage%d_start" % k, float("nan")) for k in (1, 2, 3)]
 
 
-def _log_facts(dem):
+def log_facts(dem):
     """Bounding ratio BR1, servo extensions and box raises from the stage logs (run.sh's split
     stages; the one log of idem-run with SPLIT_POLY=0)."""
     br, ext, box = float("nan"), 0, 0
@@ -197,8 +197,8 @@ def side_by_side(outdir, adir, shapes, info, zones, series, a):
     facts = {}
     for s in shapes:
         zs, inf = zones[s], info[s]
-        walls = _stage_walls(os.path.join(outdir, s, "results"))
-        br, ext, box = _log_facts(os.path.join(outdir, s, "dem"))
+        walls = stage_walls(os.path.join(outdir, s, "results"))
+        br, ext, box = log_facts(os.path.join(outdir, s, "dem"))
         n = max(zs["inserted"], 1)
         pct = [100.0 * c / n for c in zs["counts"]]
         facts[s] = dict(walls=walls, br=br, ext=ext, box=box, pct=pct,

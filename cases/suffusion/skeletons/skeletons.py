@@ -20,7 +20,9 @@ RUNDIR/analysis for one RUNDIR):
   skeletons.md   mean, min-max and standard deviation over seeds per shape (TWIST off), beside
                  the paper's porosity, the difference, within +-0.02, the ordering of the means
                  against the paper's, the TWIST patch rows against the same seed without;
-  skeletons.png  porosity per shape with its seeds and the paper's value (+-0.02), height.
+  skeletons_profile.csv  porosity of 2 mm layers (true shapes) against height, per shape and seed;
+  skeletons.png  porosity per shape with its seeds and the paper's value (+-0.02), height, and the
+                 porosity profile over height (mean over seeds) per shape.
 """
 import argparse
 import csv
@@ -37,7 +39,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "analysis"))
 import force_network as fnw  # noqa: E402
 import pore_sections as ps  # noqa: E402
-from suffusion_analysis import PAPER_HEIGHT_M, paper_values  # noqa: E402
+from suffusion_analysis import PAPER_HEIGHT_M, log_facts, paper_values, stage_walls  # noqa: E402
 from suffusion_io import read_dump, read_vars, shape_info, skeleton_summary  # noqa: E402
 
 D_MAX = 0.0068           # the largest coarse grain's equivalent diameter [m] (dem/in.suffusion)
@@ -51,6 +53,13 @@ def slab_porosity(grains, z_lo, z_hi, radius=ps.R_CYLINDER):
     shapes (pore_sections.section_volume: exact for convex polyhedra and spheres)."""
     solid = sum(ps.section_volume(g, z_lo, z_hi) for g in grains if g["zmax"] > z_lo and g["zmin"] < z_hi)
     return 1.0 - solid / (np.pi * radius ** 2 * (z_hi - z_lo))
+
+
+def porosity_profile(grains, height, dz=0.002):
+    """[(z at the middle of the layer, porosity of the layer)] in layers dz thick from the bottom
+    filter to the plate (the last layer ends at the plate)."""
+    edges = np.append(np.arange(0.0, height - 0.5 * dz, dz), height)
+    return [(0.5 * (a + b), slab_porosity(grains, a, b)) for a, b in zip(edges[:-1], edges[1:])]
 
 
 def coordination(net, ids):
@@ -135,16 +144,6 @@ def dem_variables(dem):
     return v
 
 
-def stage_walls(results):
-    """Wall seconds of stages 1 and 2 (results/timing.txt)."""
-    t = {}
-    for line in open(os.path.join(results, "timing.txt")):
-        w = line.split()
-        if len(w) == 2:
-            t[w[0]] = float(w[1])
-    return [t.get("stage%d_end" % k, np.nan) - t.get("stage%d_start" % k, np.nan) for k in (1, 2)]
-
-
 def shape_name(ar):
     """'sphere' (ar None) or 'AR 0.5', 'AR 1.0', ... (the paper's names)."""
     if ar is None:
@@ -164,7 +163,8 @@ def skeleton_row(rundir, name):
     net = fnw.load_network(os.path.join(res, "contacts_stage2.txt"), read_dump(os.path.join(res, "skeleton.dump")))
     rattlers, z_mech = coordination(net, [g["id"] for g in grains])
     t2, layer_min = stage_facts(dem)
-    w1, w2 = stage_walls(res)
+    w1, w2, _ = stage_walls(res)
+    _, extensions, _ = log_facts(dem)
     var = dem_variables(dem)
     row = dict(shape=shape_name(ar), aspect_ratio="" if ar is None else "%g" % ar,
                seed=var["SEED"], twist=var["TWIST"], folder=os.path.join(os.path.basename(os.path.normpath(rundir)), name),
@@ -172,7 +172,7 @@ def skeleton_row(rundir, name):
                porosity_slab=slab_porosity(grains, D_MAX, s["height_m"] - D_MAX),
                porosity_shapes_column=slab_porosity(grains, 0.0, s["height_m"]),
                height_mm=1e3 * s["height_m"], height_stage1_mm=1e3 * v1["zPlate"],
-               layer_force_min_percent=layer_min, contacts=s["contacts"],
+               layer_force_min_percent=layer_min, servo_extensions=extensions, contacts=s["contacts"],
                contacts_per_grain=s["contacts_per_grain"], coordination_number=s["coordination_number"],
                rattlers=rattlers, mechanical_coordination_number=z_mech)
     row.update(fabric(net))
@@ -180,11 +180,12 @@ def skeleton_row(rundir, name):
     row.update(plate_force_N=v2.get("FEND", np.nan), plate_velocity_mm_s=1e3 * v2.get("VEND", np.nan), at_rest=rest,
                consolidation_time_s=t2, wall_stage1_s=w1, wall_stage2_s=w2)
     row.update(run_stamp(rundir))
+    row["profile"] = porosity_profile(grains, s["height_m"])  # skeletons_profile.csv, not a column
     return row
 
 
 COLUMNS = ["shape", "aspect_ratio", "seed", "twist", "folder", "grains", "porosity", "porosity_stage1",
-           "porosity_slab", "porosity_shapes_column", "height_mm", "height_stage1_mm", "layer_force_min_percent",
+           "porosity_slab", "porosity_shapes_column", "height_mm", "height_stage1_mm", "layer_force_min_percent", "servo_extensions",
            "contacts", "contacts_per_grain", "coordination_number", "rattlers", "mechanical_coordination_number",
            "a_c_3d", "a_c_axis_deg", "alpha_c_xz", "alpha_c_yz", "alpha_c_xy", "a_n_3d", "a_n_axis_deg",
            "alpha_n_xz", "alpha_n_yz", "alpha_n_xy", "plate_force_N", "plate_velocity_mm_s", "at_rest",
@@ -246,6 +247,14 @@ def write_csv(rows, path):
         w.writerow(COLUMNS)
         for r in rows:
             w.writerow([fmt(r.get(c, ""), specs.get(c, ".4f") if isinstance(r.get(c), float) else "") for c in COLUMNS])
+
+
+def write_profiles(rows, path):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["shape", "seed", "twist", "z_mm", "porosity"])
+        for r in rows:
+            w.writerows([r["shape"], r["seed"], r["twist"], "%.2f" % (1e3 * z), "%.5f" % p] for z, p in r["profile"])
 
 
 def stamp_lines(rows, argv):
@@ -328,7 +337,7 @@ def plot(rows, path):
     import matplotlib.pyplot as plt
     base = sorted((r for r in rows if r["twist"] == "off"), key=shape_key)
     shapes = list(dict.fromkeys(r["shape"] for r in base))
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), gridspec_kw=dict(width_ratios=[1, 1, 1.1]))
     for k, s in enumerate(shapes):
         g = [r for r in base if r["shape"] == s]
         for ax, key, ref in ((axes[0], "porosity", paper_porosity(s)), (axes[1], "height_mm", 1e3 * PAPER_HEIGHT_M)):
@@ -346,6 +355,13 @@ def plot(rows, path):
                      label="slab (true shapes), mean" if k == 0 else None)
         for t in (r for r in rows if r["twist"] != "off" and r["shape"] == s):
             axes[0].plot([k + 0.05], [t["porosity"]], "D", color="C1", ms=5, label="TWIST patch")
+        z = np.array([1e3 * zz for zz, _ in g[0]["profile"]])  # layers of one seed's height
+        prof = [np.interp(z, [1e3 * zz for zz, _ in r["profile"]], [p for _, p in r["profile"]]) for r in g]
+        axes[2].plot(np.mean(prof, axis=0), z, "-", color="C%d" % k, lw=1.2, label=s)
+    axes[2].set_xlabel("porosity of 2 mm layers (true shapes), mean over seeds")
+    axes[2].set_ylabel("height above the bottom filter [mm]")
+    axes[2].grid(alpha=0.3)
+    axes[2].legend(fontsize=7)
     for ax, lab in ((axes[0], "porosity after consolidation"), (axes[1], "skeleton height [mm]")):
         ax.set_xticks(range(len(shapes)))
         ax.set_xticklabels(shapes)
@@ -375,6 +391,7 @@ def main():
     argv = ["skeletons.py"] + [os.path.relpath(p) if not os.path.isabs(p) else p for p in sys.argv[1:]]
     with open(os.path.join(out, "skeletons.md"), "w") as f:
         f.write(summary_md(rows, argv))
+    write_profiles(rows, os.path.join(out, "skeletons_profile.csv"))
     plot(rows, os.path.join(out, "skeletons.png"))
     print("skeletons: %d skeletons -> %s/skeletons.csv, skeletons.md, skeletons.png" % (len(rows), out))
 
