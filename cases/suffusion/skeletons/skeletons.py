@@ -48,18 +48,26 @@ DEFAULTS = {"SEED": "86028121", "TWIST": "off"}  # dem/in.suffusion, dem/polyhed
 
 
 # ---- one skeleton ----------------------------------------------------------------------------
-def slab_porosity(grains, z_lo, z_hi, radius=ps.R_CYLINDER):
-    """1 - (grain volume between z_lo and z_hi) / (cylinder volume there), from the grains' true
-    shapes (pore_sections.section_volume: exact for convex polyhedra and spheres)."""
-    solid = sum(ps.section_volume(g, z_lo, z_hi) for g in grains if g["zmax"] > z_lo and g["zmin"] < z_hi)
-    return 1.0 - solid / (np.pi * radius ** 2 * (z_hi - z_lo))
+def layer_volumes(grains, edges):
+    """Grain volume [m3] in each layer between consecutive heights of `edges` (ascending), from
+    the grains' true shapes (pore_sections.section_volume: exact for convex polyhedra and spheres)."""
+    vol = np.zeros(len(edges) - 1)
+    for g in grains:
+        for k in range(max(np.searchsorted(edges, g["zmin"]) - 1, 0), min(np.searchsorted(edges, g["zmax"]), len(vol))):
+            vol[k] += ps.section_volume(g, edges[k], edges[k + 1])
+    return vol
 
 
-def porosity_profile(grains, height, dz=0.002):
-    """[(z at the middle of the layer, porosity of the layer)] in layers dz thick from the bottom
-    filter to the plate (the last layer ends at the plate)."""
-    edges = np.append(np.arange(0.0, height - 0.5 * dz, dz), height)
-    return [(0.5 * (a + b), slab_porosity(grains, a, b)) for a, b in zip(edges[:-1], edges[1:])]
+def porosities(grains, height, dz=0.002, radius=ps.R_CYLINDER):
+    """From one pass over the grains: the porosity of the whole column (bottom filter to plate),
+    of the slab one largest grain away from both ends, and of layers dz thick (the profile:
+    [(z at the layer's middle, porosity)]; the layers are cut at the slab's bounds too)."""
+    edges = np.unique(np.concatenate([np.arange(0.0, height, dz), [D_MAX, height - D_MAX, height]]))
+    vol = layer_volumes(grains, edges)
+    area = np.pi * radius ** 2
+    slab = (edges[:-1] >= D_MAX - 1e-12) & (edges[1:] <= height - D_MAX + 1e-12)
+    profile = [(0.5 * (lo + hi), 1.0 - v / (area * (hi - lo))) for lo, hi, v in zip(edges[:-1], edges[1:], vol)]
+    return 1.0 - vol.sum() / (area * height), 1.0 - vol[slab].sum() / (area * (height - 2 * D_MAX)), profile
 
 
 def coordination(net, ids):
@@ -160,6 +168,7 @@ def skeleton_row(rundir, name):
     v2, v1 = read_vars(os.path.join(res, "stage2.vars")), read_vars(os.path.join(res, "stage1.vars"))
     solid = (1.0 - s["porosity"]) * s["height_m"]  # per unit cross-section, the same in both stages
     grains = ps.load_grains(res)
+    column, slab, profile = porosities(grains, s["height_m"])
     net = fnw.load_network(os.path.join(res, "contacts_stage2.txt"), read_dump(os.path.join(res, "skeleton.dump")))
     rattlers, z_mech = coordination(net, [g["id"] for g in grains])
     t2, layer_min = stage_facts(dem)
@@ -169,8 +178,7 @@ def skeleton_row(rundir, name):
     row = dict(shape=shape_name(ar), aspect_ratio="" if ar is None else "%g" % ar,
                seed=var["SEED"], twist=var["TWIST"], folder=os.path.join(os.path.basename(os.path.normpath(rundir)), name),
                grains=s["grains"], porosity=s["porosity"], porosity_stage1=1.0 - solid / v1["zPlate"],
-               porosity_slab=slab_porosity(grains, D_MAX, s["height_m"] - D_MAX),
-               porosity_shapes_column=slab_porosity(grains, 0.0, s["height_m"]),
+               porosity_slab=slab, porosity_shapes_column=column,
                height_mm=1e3 * s["height_m"], height_stage1_mm=1e3 * v1["zPlate"],
                layer_force_min_percent=layer_min, servo_extensions=extensions, contacts=s["contacts"],
                contacts_per_grain=s["contacts_per_grain"], coordination_number=s["coordination_number"],
@@ -180,7 +188,7 @@ def skeleton_row(rundir, name):
     row.update(plate_force_N=v2.get("FEND", np.nan), plate_velocity_mm_s=1e3 * v2.get("VEND", np.nan), at_rest=rest,
                consolidation_time_s=t2, wall_stage1_s=w1, wall_stage2_s=w2)
     row.update(run_stamp(rundir))
-    row["profile"] = porosity_profile(grains, s["height_m"])  # skeletons_profile.csv, not a column
+    row["profile"] = profile  # skeletons_profile.csv, not a column
     return row
 
 

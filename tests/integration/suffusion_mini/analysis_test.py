@@ -17,7 +17,7 @@ CTest integration.suffusion_analysis, a few seconds):
     of a rasterised disc (0.88-0.95: the marching-squares contour is ~5 % longer than the circle);
     a square grain of 10 mm rasterises to 100 mm^2 within one pixel row; a sphere and the cube cut
     by a slab (section_volume with bounds) give the spherical segment's pi h^2 (3 r - h) / 3 and the
-    cube's share of the slab;
+    cube's share of the slab, and skeletons.layer_volumes their shares of layers;
  4. skeletons (cases/suffusion/skeletons/skeletons.py): on synthetic stage-2 files of 6 grains and
     5 contacts, contacts per grain 5/6 and coordination number 10/6 (suffusion_io.skeleton_summary),
     rattlers (grains with < 2 contacts) and the mechanical coordination number (2C - N1) / (N - N0 - N1)
@@ -208,6 +208,10 @@ x = [0.391, 0.385, 0.402, 0.388]
 n, m, lo, hi, sd = sk.spread(x)
 check(n == 4 and abs(m - np.mean(x)) < 1e-15 and lo == min(x) and hi == max(x) and abs(sd - np.std(x, ddof=1)) < 1e-15,
       "spread of 4 porosities: mean %.4f, %.3f-%.3f, sd %.5f (numpy: %.5f)" % (m, lo, hi, sd, np.std(x, ddof=1)))
+vol = sk.layer_volumes([grains[20], sphere], np.array([-0.003, 0.0, 0.001, 0.0025, 0.004]))
+cap = lambda a, b: math.pi * (4e-6 * (b - a) - (b ** 3 - a ** 3) / 3)  # noqa: E731  (sphere r = 2 mm about z = 0)
+want = [cap(-0.002, 0.0), 1.6e-8 + cap(0.0, 0.001), 2.4e-8 + cap(0.001, 0.002), 2.4e-8]
+check(np.allclose(vol, want, rtol=1e-12, atol=0), "layer volumes of the cube and the sphere: %s (want %s)" % (vol, np.array(want)))
 ours = {"sphere": 0.39, "AR 0.5": 0.35, "AR 1.0": 0.36, "AR 2.0": 0.34}
 paper = {"sphere": 0.394, "AR 0.5": 0.367, "AR 1.0": 0.381, "AR 2.0": 0.343}
 check(sk.ordering(ours) == ["sphere", "AR 1.0", "AR 0.5", "AR 2.0"] and sk.swapped_pairs(ours, paper) == []
