@@ -315,16 +315,18 @@ def summary_md(rows, argv):
             "column porosity that 80 mm would give if the added height packed like the slab (an estimate), "
             "rattlers and the mechanical coordination number.", "",
             "| shape | column - slab | stage 1 - stage 2 | height - 80 mm [mm] | column at 80 mm (estimate) | "
-            "rattlers [% of grains] | mechanical coordination | alpha_n (x-z) | consolidation time [s] | stage 1 / 2 wall [s] |",
-            "|---|---|---|---|---|---|---|---|---|---|"]
+            "weakest stage-1 layer force [% of target] (per seed) | rattlers [% of grains] | mechanical coordination | "
+            "alpha_n (x-z) | consolidation time [s] | stage 1 / 2 wall [s] |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in shapes:
         g = [r for r in base if r["shape"] == s]
         mean = lambda f: st.mean(f(r) for r in g)  # noqa: E731
         h80 = 1e3 * PAPER_HEIGHT_M
-        out.append("| %s | %+.4f | %+.4f | %+.1f | %.4f | %.1f | %.3f | %.3f | %.3g | %.0f / %.0f |" % (
+        out.append("| %s | %+.4f | %+.4f | %+.1f | %.4f | %s | %.1f | %.3f | %.3f | %.3g | %.0f / %.0f |" % (
             s, mean(lambda r: r["porosity"] - r["porosity_slab"]), mean(lambda r: r["porosity_stage1"] - r["porosity"]),
             mean(lambda r: r["height_mm"] - h80),
             mean(lambda r: 1 - ((1 - r["porosity"]) * r["height_mm"] + (1 - r["porosity_slab"]) * (h80 - r["height_mm"])) / h80),
+            ", ".join("%.0f" % r["layer_force_min_percent"] for r in g),
             mean(lambda r: 100.0 * r["rattlers"] / r["grains"]), mean(lambda r: r["mechanical_coordination_number"]),
             mean(lambda r: r["alpha_n_xz"]), mean(lambda r: r["consolidation_time_s"]),
             mean(lambda r: r["wall_stage1_s"]), mean(lambda r: r["wall_stage2_s"])))
