@@ -117,6 +117,26 @@ def stage_facts(dem):
     return t2, min(layers) if layers else float("nan")
 
 
+def layer_switches(results):
+    """Per stage-1 layer, from servo.csv: how far above the layer's final top the plate was when
+    it left the fast approach gain for the stable one (the first chunk whose mean force exceeded
+    a quarter of the target, dem/servo_chunks.lmp) [m], and the layer's final force [N]. A new
+    layer starts where the plate jumps up."""
+    layers = []
+    for r in csv.reader(open(os.path.join(results, "servo.csv"))):
+        if not r or r[0] != "1":
+            continue
+        z, f, phase = float(r[2]), float(r[3]), int(r[5])
+        if not layers or z > layers[-1][-1][0] + 0.005:
+            layers.append([])
+        layers[-1].append((z, f, phase))
+    out = []
+    for chunks in layers:
+        switch = next((c[0] for c in chunks if c[2] == 2), None)
+        out.append((switch - chunks[-1][0] if switch is not None else float("nan"), chunks[-1][1]))
+    return out
+
+
 def run_stamp(rundir):
     """date, repository and load (1-minute averages at the start and at the end) of run.sh's
     run_info.txt."""
@@ -172,6 +192,7 @@ def skeleton_row(rundir, name):
     net = fnw.load_network(os.path.join(res, "contacts_stage2.txt"), read_dump(os.path.join(res, "skeleton.dump")))
     rattlers, z_mech = coordination(net, [g["id"] for g in grains])
     t2, layer_min = stage_facts(dem)
+    switches = layer_switches(res)
     w1, w2, _ = stage_walls(res)
     _, extensions, _ = log_facts(dem)
     var = dem_variables(dem)
@@ -180,7 +201,9 @@ def skeleton_row(rundir, name):
                grains=s["grains"], porosity=s["porosity"], porosity_stage1=1.0 - solid / v1["zPlate"],
                porosity_slab=slab, porosity_shapes_column=column,
                height_mm=1e3 * s["height_m"], height_stage1_mm=1e3 * v1["zPlate"],
-               layer_force_min_percent=layer_min, servo_extensions=extensions, contacts=s["contacts"],
+               layer_force_min_percent=layer_min, servo_extensions=extensions,
+               stage1_switch_above_top_mm=" ".join("%.1f" % (1e3 * d) for d, _ in switches),
+               contacts=s["contacts"],
                contacts_per_grain=s["contacts_per_grain"], coordination_number=s["coordination_number"],
                rattlers=rattlers, mechanical_coordination_number=z_mech)
     row.update(fabric(net))
@@ -194,6 +217,7 @@ def skeleton_row(rundir, name):
 
 COLUMNS = ["shape", "aspect_ratio", "seed", "twist", "folder", "grains", "porosity", "porosity_stage1",
            "porosity_slab", "porosity_shapes_column", "height_mm", "height_stage1_mm", "layer_force_min_percent", "servo_extensions",
+           "stage1_switch_above_top_mm",
            "contacts", "contacts_per_grain", "coordination_number", "rattlers", "mechanical_coordination_number",
            "a_c_3d", "a_c_axis_deg", "alpha_c_xz", "alpha_c_yz", "alpha_c_xy", "a_n_3d", "a_n_axis_deg",
            "alpha_n_xz", "alpha_n_yz", "alpha_n_xy", "plate_force_N", "plate_velocity_mm_s", "at_rest",
