@@ -17,9 +17,9 @@ RUNDIR/analysis for one RUNDIR):
                  x-z, y-z and x-y planes, eqs. 22-24; force_network.py) and of the normal forces,
                  the plate's force and velocity at the end, at rest yes/no, the consolidation
                  time, stage 1 and 2 wall times, the run's date, commit and load;
-  skeletons.md   mean, min-max and standard deviation over seeds per shape (TWIST off), beside
+  skeletons.md   mean, min-max and standard deviation over seeds per shape (the case's protocol), beside
                  the paper's porosity, the difference, within +-0.02, the ordering of the means
-                 against the paper's, the TWIST patch rows against the same seed without;
+                 against the paper's, the variants (TWIST patch, REACH 1) against the same seed without;
   skeletons_profile.csv  porosity of 2 mm layers (true shapes) against height, per shape and seed;
   skeletons.png  porosity per shape with its seeds and the paper's value (+-0.02), height, and the
                  porosity profile over height (mean over seeds) per shape.
@@ -44,7 +44,9 @@ from suffusion_io import read_dump, read_vars, shape_info, skeleton_summary  # n
 
 D_MAX = 0.0068           # the largest coarse grain's equivalent diameter [m] (dem/in.suffusion)
 WITHIN = 0.02            # the goal: each porosity within +-0.02 of the paper's
-DEFAULTS = {"SEED": "86028121", "TWIST": "off"}  # dem/in.suffusion, dem/polyhedron.styles
+SEED_DEFAULT = "86028121"  # dem/in.suffusion
+# variants of the protocol a study compares with the case's (dem/polyhedron.styles, dem/in.suffusion)
+VARIANT_DEFAULTS = {"TWIST": "off", "REACH": "0"}
 
 
 # ---- one skeleton ----------------------------------------------------------------------------
@@ -161,8 +163,9 @@ def run_stamp(rundir):
 
 
 def dem_variables(dem):
-    """SEED and TWIST of a run (run.sh writes overrides into dem/in.liggghts; else the defaults)."""
-    v = dict(DEFAULTS)
+    """SEED and the variant of a run ('' for the case's protocol, else e.g. 'TWIST patch'; run.sh
+    writes overrides into dem/in.liggghts)."""
+    v = dict(VARIANT_DEFAULTS, SEED=SEED_DEFAULT)
     path = os.path.join(dem, "in.liggghts")
     if os.path.exists(path):
         for line in open(path):
@@ -197,7 +200,7 @@ def skeleton_row(rundir, name):
     _, extensions, _ = log_facts(dem)
     var = dem_variables(dem)
     row = dict(shape=shape_name(ar), aspect_ratio="" if ar is None else "%g" % ar,
-               seed=var["SEED"], twist=var["TWIST"], folder=os.path.join(os.path.basename(os.path.normpath(rundir)), name),
+               seed=var["SEED"], variant=" ".join("%s %s" % (k, var[k]) for k in VARIANT_DEFAULTS if var[k] != VARIANT_DEFAULTS[k]), folder=os.path.join(os.path.basename(os.path.normpath(rundir)), name),
                grains=s["grains"], porosity=s["porosity"], porosity_stage1=1.0 - solid / v1["zPlate"],
                porosity_slab=slab, porosity_shapes_column=column,
                height_mm=1e3 * s["height_m"], height_stage1_mm=1e3 * v1["zPlate"],
@@ -215,7 +218,7 @@ def skeleton_row(rundir, name):
     return row
 
 
-COLUMNS = ["shape", "aspect_ratio", "seed", "twist", "folder", "grains", "porosity", "porosity_stage1",
+COLUMNS = ["shape", "aspect_ratio", "seed", "variant", "folder", "grains", "porosity", "porosity_stage1",
            "porosity_slab", "porosity_shapes_column", "height_mm", "height_stage1_mm", "layer_force_min_percent", "servo_extensions",
            "stage1_switch_above_top_mm",
            "contacts", "contacts_per_grain", "coordination_number", "rattlers", "mechanical_coordination_number",
@@ -284,9 +287,9 @@ def write_csv(rows, path):
 def write_profiles(rows, path):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["shape", "seed", "twist", "z_mm", "porosity"])
+        w.writerow(["shape", "seed", "variant", "z_mm", "porosity"])
         for r in rows:
-            w.writerows([r["shape"], r["seed"], r["twist"], "%.2f" % (1e3 * z), "%.5f" % p] for z, p in r["profile"])
+            w.writerows([r["shape"], r["seed"], r["variant"], "%.2f" % (1e3 * z), "%.5f" % p] for z, p in r["profile"])
 
 
 def stamp_lines(rows, argv):
@@ -304,7 +307,7 @@ def stamp_lines(rows, argv):
 
 
 def summary_md(rows, argv):
-    base = sorted((r for r in rows if r["twist"] == "off"), key=shape_key)
+    base = sorted((r for r in rows if not r["variant"]), key=shape_key)
     shapes = list(dict.fromkeys(r["shape"] for r in base))
     out = ["# Skeletons at the end of stage 2 (consolidation), spread over insertion seeds", ""]
     out += stamp_lines(rows, argv) + [""]
@@ -364,18 +367,19 @@ def summary_md(rows, argv):
         out.append("- swapped: %s and %s (ours %.4f vs %.4f, difference %+.4f; the paper's %.3f vs %.3f)%s" %
                    (a, b, means[a], means[b], means[a] - means[b], paper[a], paper[b],
                     "; the seed sd is %.4f (largest over the shapes)" % max(sds) if sds else ""))
-    twist = [r for r in rows if r["twist"] != "off"]
-    if twist:
-        out += ["", "TWIST patch against TWIST off, the same seed:", "",
-                "| shape | seed | porosity off / patch | slab porosity off / patch | height [mm] off / patch | "
-                "contacts per grain off / patch | a_c off / patch | plate velocity [mm/s] off / patch | at rest off / patch | "
-                "stage 1 + 2 wall [s] off / patch |", "|---|---|---|---|---|---|---|---|---|---|"]
-        for t in sorted(twist, key=shape_key):
+    variants = [r for r in rows if r["variant"]]
+    if variants:
+        out += ["", "Variants against the case's protocol, the same shape and seed (case / variant):", "",
+                "| shape | seed | variant | porosity | slab porosity | stage-1 porosity | height [mm] | stage-1 layer forces "
+                "[% of target, weakest] | contacts per grain | a_c | plate velocity [mm/s] | at rest | stage 1 + 2 wall [s] |",
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for t in sorted(variants, key=shape_key):
             o = next((r for r in base if r["shape"] == t["shape"] and r["seed"] == t["seed"]), None)
             pair = lambda k, spec: "%s / %s" % (fmt(o[k], spec) if o else "?", fmt(t[k], spec))  # noqa: E731
             walls = lambda r: r["wall_stage1_s"] + r["wall_stage2_s"]  # noqa: E731
-            out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                t["shape"], t["seed"], pair("porosity", ".4f"), pair("porosity_slab", ".4f"), pair("height_mm", ".1f"),
+            out.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                t["shape"], t["seed"], t["variant"], pair("porosity", ".4f"), pair("porosity_slab", ".4f"),
+                pair("porosity_stage1", ".4f"), pair("height_mm", ".1f"), pair("layer_force_min_percent", ".0f"),
                 pair("contacts_per_grain", ".3f"), pair("a_c_3d", ".3f"), pair("plate_velocity_mm_s", ".3g"),
                 "%s / %s" % (o["at_rest"] if o else "?", t["at_rest"]),
                 "%s / %.0f" % ("%.0f" % walls(o) if o else "?", walls(t))))
@@ -387,7 +391,7 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    base = sorted((r for r in rows if r["twist"] == "off"), key=shape_key)
+    base = sorted((r for r in rows if not r["variant"]), key=shape_key)
     shapes = list(dict.fromkeys(r["shape"] for r in base))
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), gridspec_kw=dict(width_ratios=[1, 1, 1.1]))
     for k, s in enumerate(shapes):
@@ -405,8 +409,9 @@ def plot(rows, path):
                                     label="paper +-0.02" if k == 0 else None)
         axes[0].plot([k + 0.3], [st.mean(float(r["porosity_slab"]) for r in g)], "^", color="C2", ms=5,
                      label="slab (true shapes), mean" if k == 0 else None)
-        for t in (r for r in rows if r["twist"] != "off" and r["shape"] == s):
-            axes[0].plot([k + 0.05], [t["porosity"]], "D", color="C1", ms=5, label="TWIST patch")
+        for t in (r for r in rows if r["variant"] and r["shape"] == s):
+            axes[0].plot([k + 0.05], [t["porosity"]], "D" if "TWIST" in t["variant"] else "v",
+                         color="C1" if "TWIST" in t["variant"] else "C4", ms=5, label=t["variant"])
         z = np.array([1e3 * zz for zz, _ in g[0]["profile"]])  # layers of one seed's height
         prof = [np.interp(z, [1e3 * zz for zz, _ in r["profile"]], [p for _, p in r["profile"]]) for r in g]
         axes[2].plot(np.mean(prof, axis=0), z, "-", color="C%d" % k, lw=1.2, label=s)
