@@ -22,7 +22,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 [[ $# == 1 ]] || { echo "skeletons: usage: bash cases/suffusion/skeletons/run.sh OUTDIR" >&2; exit 2; }
 mkdir -p "$1"; out="$(cd "$1" && pwd)"
 SEEDS="${SEEDS:-86028121 86028157 86028221}"
-SHAPES="${SHAPES:-sphere polyhedron:0.5 polyhedron:0.75 polyhedron:1.0 polyhedron:1.5 polyhedron:2.0}"
+SHAPES="${SHAPES-sphere polyhedron:0.5 polyhedron:0.75 polyhedron:1.0 polyhedron:1.5 polyhedron:2.0}"
 VARIANTS="${VARIANTS-polyhedron:1.0@TWIST=patch polyhedron:2.0@TWIST=patch}"
 JOBS="${JOBS:-1}"; SCALE="${SCALE:-medium}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "skeletons: JOBS must be a positive whole number (got '$JOBS')" >&2; exit 2; }
