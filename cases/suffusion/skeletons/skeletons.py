@@ -361,12 +361,16 @@ def summary_md(rows, argv):
     out += ["", "Ordering, highest porosity first: ours %s; the paper's %s: %s." %
             (" > ".join(ours_order), " > ".join(paper_order),
              "the same" if [s for s in ours_order if s in paper] == [s for s in paper_order if s in means] else "not the same")]
-    sds = [spread(r["porosity"] for r in base if r["shape"] == s)[4] for s in shapes]
-    sds = [x for x in sds if not np.isnan(x)]
+    ranges = {s: (lambda n, m, lo, hi, sd: hi - lo if n > 1 else None)(*spread(r["porosity"] for r in base if r["shape"] == s))
+              for s in shapes}
+    widest = max((x for x in ranges.values() if x is not None), default=None)
     for a, b in swapped_pairs(means, paper):
-        out.append("- swapped: %s and %s (ours %.4f vs %.4f, difference %+.4f; the paper's %.3f vs %.3f)%s" %
-                   (a, b, means[a], means[b], means[a] - means[b], paper[a], paper[b],
-                    "; the seed sd is %.4f (largest over the shapes)" % max(sds) if sds else ""))
+        own = [ranges[a], ranges[b]]
+        yard, whose = (max(own), "theirs") if None not in own else (widest, "the widest of any shape")
+        out.append("- swapped: %s and %s (ours %.4f vs %.4f, difference %+.4f; the paper's %.3f vs %.3f); the seeds' "
+                   "min-max range: %s (%s): %s" % (
+                       a, b, means[a], means[b], means[a] - means[b], paper[a], paper[b], fmt(yard, ".4f"), whose,
+                       "?" if yard is None else ("beyond it" if abs(means[a] - means[b]) > yard else "within it")))
     variants = [r for r in rows if r["variant"]]
     if variants:
         out += ["", "Variants against the case's protocol, the same shape and seed (case / variant):", "",
