@@ -63,12 +63,12 @@ def layer_volumes(grains, edges):
 def porosities(grains, height, dz=0.002, radius=ps.R_CYLINDER):
     """From one pass over the grains: the porosity of the whole column (bottom filter to plate),
     of the slab one largest grain away from both ends, and of layers dz thick (the profile:
-    [(z at the layer's middle, porosity)]; the layers are cut at the slab's bounds too)."""
+    [(z at the layer's middle, porosity, thickness)]; the layers are cut at the slab's bounds too)."""
     edges = np.unique(np.concatenate([np.arange(0.0, height, dz), [D_MAX, height - D_MAX, height]]))
     vol = layer_volumes(grains, edges)
     area = np.pi * radius ** 2
     slab = (edges[:-1] >= D_MAX - 1e-12) & (edges[1:] <= height - D_MAX + 1e-12)
-    profile = [(0.5 * (lo + hi), 1.0 - v / (area * (hi - lo))) for lo, hi, v in zip(edges[:-1], edges[1:], vol)]
+    profile = [(0.5 * (lo + hi), 1.0 - v / (area * (hi - lo)), hi - lo) for lo, hi, v in zip(edges[:-1], edges[1:], vol)]
     return 1.0 - vol.sum() / (area * height), 1.0 - vol[slab].sum() / (area * (height - 2 * D_MAX)), profile
 
 
@@ -287,9 +287,10 @@ def write_csv(rows, path):
 def write_profiles(rows, path):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["shape", "seed", "variant", "z_mm", "porosity"])
+        w.writerow(["shape", "seed", "variant", "z_mm", "thickness_mm", "porosity"])
         for r in rows:
-            w.writerows([r["shape"], r["seed"], r["variant"], "%.2f" % (1e3 * z), "%.5f" % p] for z, p in r["profile"])
+            w.writerows([r["shape"], r["seed"], r["variant"], "%.2f" % (1e3 * z), "%.2f" % (1e3 * dz), "%.5f" % p]
+                        for z, p, dz in r["profile"])
 
 
 def stamp_lines(rows, argv):
@@ -306,9 +307,18 @@ def stamp_lines(rows, argv):
              "%.1f-%.1f" % (min(loads), max(loads)) if loads else "?", "; ".join(machines) or "?")]
 
 
+def groups_of(rows):
+    """{label: rows} per shape and variant, the shapes in the paper's order, the case's protocol
+    first: 'AR 1.0', 'AR 1.0 (TWIST patch)', ..."""
+    out = {}
+    for r in sorted(rows, key=lambda r: (shape_key(r), r["variant"])):
+        out.setdefault(r["shape"] + (" (%s)" % r["variant"] if r["variant"] else ""), []).append(r)
+    return out
+
+
 def summary_md(rows, argv):
     base = sorted((r for r in rows if not r["variant"]), key=shape_key)
-    shapes = list(dict.fromkeys(r["shape"] for r in base))
+    groups = groups_of(rows)
     out = ["# Skeletons at the end of stage 2 (consolidation), spread over insertion seeds", ""]
     out += stamp_lines(rows, argv) + [""]
     out += ["Porosity: run.sh's, of the column from the bottom filter to the plate (solid volume from "
@@ -322,12 +332,13 @@ def summary_md(rows, argv):
             "a_c", "alpha_c (x-z)", "at rest"]
     out += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     means, paper = {}, {}
-    for s in shapes:
-        g = [r for r in base if r["shape"] == s]
+    for s, g in groups.items():
         n, m, lo, hi, sd = spread(r["porosity"] for r in g)
-        means[s] = m
-        p = paper_porosity(s)
-        if p is not None:
+        shape = g[0]["shape"]
+        if shape not in means and (s == shape or not any(r["shape"] == shape for r in base)):
+            means[s] = m  # the case's protocol, else the first variant where the case's has no row
+        p = paper_porosity(shape)
+        if p is not None and s in means:
             paper[s] = p
         h = spread(r["height_mm"] for r in g)
         cells = [s, str(n), "%.4f" % m, "%.4f-%.4f" % (lo, hi), fmt(sd, ".4f"), fmt(p, ".3f"),
@@ -345,8 +356,7 @@ def summary_md(rows, argv):
             "weakest stage-1 layer force [% of target] (per seed) | rattlers [% of grains] | mechanical coordination | "
             "alpha_n (x-z) | consolidation time [s] | stage 1 / 2 wall [s] |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for s in shapes:
-        g = [r for r in base if r["shape"] == s]
+    for s, g in groups.items():
         mean = lambda f: st.mean(f(r) for r in g)  # noqa: E731
         h80 = 1e3 * PAPER_HEIGHT_M
         out.append("| %s | %+.4f | %+.4f | %+.1f | %.4f | %s | %.1f | %.3f | %.3f | %.3g | %.0f / %.0f |" % (
@@ -361,8 +371,8 @@ def summary_md(rows, argv):
     out += ["", "Ordering, highest porosity first: ours %s; the paper's %s: %s." %
             (" > ".join(ours_order), " > ".join(paper_order),
              "the same" if [s for s in ours_order if s in paper] == [s for s in paper_order if s in means] else "not the same")]
-    ranges = {s: (lambda n, m, lo, hi, sd: hi - lo if n > 1 else None)(*spread(r["porosity"] for r in base if r["shape"] == s))
-              for s in shapes}
+    ranges = {s: (lambda n, m, lo, hi, sd: hi - lo if n > 1 else None)(*spread(r["porosity"] for r in g))
+              for s, g in groups.items()}
     widest = max((x for x in ranges.values() if x is not None), default=None)
     for a, b in swapped_pairs(means, paper):
         own = [ranges[a], ranges[b]]
@@ -395,42 +405,38 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    base = sorted((r for r in rows if not r["variant"]), key=shape_key)
-    shapes = list(dict.fromkeys(r["shape"] for r in base))
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4), gridspec_kw=dict(width_ratios=[1, 1, 1.1]))
-    for k, s in enumerate(shapes):
-        g = [r for r in base if r["shape"] == s]
-        for ax, key, ref in ((axes[0], "porosity", paper_porosity(s)), (axes[1], "height_mm", 1e3 * PAPER_HEIGHT_M)):
+    groups = groups_of(rows)
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6), gridspec_kw=dict(width_ratios=[1.2, 1.2, 1]))
+    for k, (label, g) in enumerate(groups.items()):
+        colour = "C1" if g[0]["variant"] else "C0"
+        for ax, key, ref in ((axes[0], "porosity", paper_porosity(g[0]["shape"])), (axes[1], "height_mm", 1e3 * PAPER_HEIGHT_M)):
             x = [float(r[key]) for r in g]
-            ax.plot([k] * len(x), x, "o", color="C0", ms=4, alpha=0.7, label="seeds" if k == 0 else None)
+            ax.plot([k] * len(x), x, "o", color=colour, ms=4, alpha=0.8,
+                    label="seeds, a variant" if g[0]["variant"] else "seeds, the case's protocol")
             n, m, lo, hi, sd = spread(x)
-            ax.errorbar([k + 0.15], [m], yerr=[[m - lo], [hi - m]], fmt="s", color="k", ms=5, capsize=3,
-                        label="mean, min-max" if k == 0 else None)
-            if ref is not None:
-                ax.plot([k - 0.15], [ref], "x", color="C3", ms=8, mew=2, label="paper" if k == 0 else None)
-                if key == "porosity":
-                    ax.fill_between([k - 0.3, k + 0.3], ref - WITHIN, ref + WITHIN, color="C3", alpha=0.1,
-                                    label="paper +-0.02" if k == 0 else None)
+            ax.errorbar([k + 0.15], [m], yerr=[[m - lo], [hi - m]], fmt="s", color="k", ms=5, capsize=3, label="mean, min-max")
+            ax.plot([k - 0.15], [ref], "x", color="C3", ms=8, mew=2, label="paper")
+            if key == "porosity":
+                ax.fill_between([k - 0.3, k + 0.3], ref - WITHIN, ref + WITHIN, color="C3", alpha=0.1, label="paper +-0.02")
         axes[0].plot([k + 0.3], [st.mean(float(r["porosity_slab"]) for r in g)], "^", color="C2", ms=5,
-                     label="slab (true shapes), mean" if k == 0 else None)
-        for t in (r for r in rows if r["variant"] and r["shape"] == s):
-            axes[0].plot([k + 0.05], [t["porosity"]], "D" if "TWIST" in t["variant"] else "v",
-                         color="C1" if "TWIST" in t["variant"] else "C4", ms=5, label=t["variant"])
-        z = np.array([1e3 * zz for zz, _ in g[0]["profile"]])  # layers of one seed's height
-        prof = [np.interp(z, [1e3 * zz for zz, _ in r["profile"]], [p for _, p in r["profile"]]) for r in g]
-        axes[2].plot(np.mean(prof, axis=0), z, "-", color="C%d" % k, lw=1.2, label=s)
-    axes[2].set_xlabel("porosity of 2 mm layers (true shapes), mean over seeds")
-    axes[2].set_ylabel("height above the bottom filter [mm]")
-    axes[2].grid(alpha=0.3)
-    axes[2].legend(fontsize=7)
+                     label="slab (true shapes), mean")
+        profiles = [[(z, p) for z, p, dz in r["profile"] if dz > 1e-3] for r in g]  # not the slivers cut at the slab's bounds
+        z = np.array([1e3 * zz for zz, _ in profiles[0]])
+        mean = np.mean([np.interp(z, [1e3 * zz for zz, _ in pr], [p for _, p in pr]) for pr in profiles], axis=0)
+        axes[2].plot(mean, z, "--" if g[0]["variant"] else "-", color="C%d" % k, lw=1.1, label=label)
     for ax, lab in ((axes[0], "porosity after consolidation"), (axes[1], "skeleton height [mm]")):
-        ax.set_xticks(range(len(shapes)))
-        ax.set_xticklabels(shapes)
+        ax.set_xticks(range(len(groups)))
+        ax.set_xticklabels([l.replace(" (", "\n(") for l in groups], fontsize=8)
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
         handles, labels = ax.get_legend_handles_labels()
         uniq = dict(zip(labels, handles))
         ax.legend(uniq.values(), uniq.keys(), fontsize=7)
+    axes[2].set_xlabel("porosity of 2 mm layers (true shapes), mean over seeds")
+    axes[2].set_ylabel("height above the bottom filter [mm]")
+    axes[2].set_xlim(0.25, 0.65)
+    axes[2].grid(alpha=0.3)
+    axes[2].legend(fontsize=7)
     fig.suptitle("Consolidated skeletons (end of stage 2) per shape and insertion seed, with the paper's values",
                  fontsize=10)
     fig.tight_layout()
