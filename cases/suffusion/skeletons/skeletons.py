@@ -436,7 +436,7 @@ def plot(rows, path):
     axes[2].set_ylabel("height above the bottom filter [mm]")
     axes[2].set_xlim(0.25, 0.65)
     axes[2].grid(alpha=0.3)
-    axes[2].legend(fontsize=7)
+    axes[2].legend(fontsize=7, loc="center right")
     fig.suptitle("Consolidated skeletons (end of stage 2) per shape and insertion seed, with the paper's values",
                  fontsize=10)
     fig.tight_layout()
