@@ -26,6 +26,8 @@ import argparse, bisect, csv, glob, math, os, re, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "../../.."))
+sys.path.insert(0, HERE)
+from suffusion_io import stage_walls  # noqa: E402
 
 
 def loops(log):
@@ -51,14 +53,6 @@ def loops(log):
     return tot
 
 
-def stage_walls(path):
-    t = {}
-    for l in open(path):
-        k, v = l.split()
-        t[k] = float(v)
-    return {s: t.get("stage%d_end" % s, math.nan) - t.get("stage%d_start" % s, math.nan) for s in (1, 2, 3)}
-
-
 def exchange_cost(n):
     """Seconds per exchange for n particles: validation/perf-exchange's shm median, interpolated
     linearly in n between its measured counts (None without that file)."""
@@ -80,7 +74,7 @@ def exchange_cost(n):
 
 def shape_cost(d):
     res = os.path.join(d, "results")
-    walls = stage_walls(os.path.join(res, "timing.txt"))
+    walls = stage_walls(res)
     s1, s2, s3 = loops(os.path.join(d, "dem/log.stage1")), loops(os.path.join(d, "dem/log.stage2")), loops(os.path.join(d, "dem/log.liggghts"))
     if s1["steps"] == 0:   # SPLIT_POLY=0: the three stages in the one log of idem-run's DEM process
         sys.exit("cost.py: %s has no dem/log.stage1: with SPLIT_POLY=0 the stages share one log and "
@@ -268,7 +262,7 @@ def main():
         md.append("| %s | %s |" % (name, " | ".join(f(C[s]) for s in shapes)))
         rows.append([name] + [f(C[s]) for s in shapes])
     line("coarse grains / fines at the end", lambda c: "%d / %d" % (c["ncoarse"], c["nfines"]))
-    line("wall time stage 1 / 2 / 3 [s]", lambda c: "%.0f / %.0f / %.0f" % (c["walls"][1], c["walls"][2], c["walls"][3]))
+    line("wall time stage 1 / 2 / 3 [s]", lambda c: "%.0f / %.0f / %.0f" % tuple(c["walls"]))
     line("DEM steps stage 1+2 / stage 3", lambda c: "%d / %d" % (c["s1"]["steps"] + c["s2"]["steps"], c["s3"]["steps"]))
     line("DEM ranks (stage 3), CFD ranks", lambda c: "%d, %d" % (c["s3"]["procs"], c["cfd_procs"]))
     line("CFD steps, cells", lambda c: "%d, %d" % (c["cfd_steps"], c["cells"]))

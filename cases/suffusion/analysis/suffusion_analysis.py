@@ -58,7 +58,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../
 import foamfields  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from suffusion_io import read_dump, read_timeseries, read_vars, shape_dir, shape_info  # noqa: E402
+from suffusion_io import read_dump, read_timeseries, read_vars, shape_dir, shape_info, stage_walls  # noqa: E402
 import force_network  # noqa: E402
 import pore_sections  # noqa: E402
 
@@ -153,18 +153,6 @@ def grading(diameters, masks):
         finer = np.array([100.0 * mass[d <= x].sum() / total if total > 0 else float("nan") for x in sizes])
         out[name] = (sizes, finer, int(m.sum()))
     return out
-
-
-def stage_walls(res):
-    """Wall seconds of stages 1-3 from results/timing.txt (nan where missing)."""
-    t = {}
-    path = os.path.join(res, "timing.txt")
-    if os.path.exists(path):
-        for line in open(path):
-            w = line.split()
-            if len(w) == 2:
-                t[w[0]] = float(w[1])
-    return [t.get("stage%d_end" % k, float("nan")) - t.get("stage%d_start" % k, float("nan")) for k in (1, 2, 3)]
 
 
 def log_facts(dem):

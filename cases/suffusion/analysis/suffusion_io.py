@@ -1,6 +1,7 @@
 """Readers of the files a cases/suffusion run writes (shared by the analysis modules here).
 
 read_vars   LIGGGHTS 'variable NAME equal VALUE' files (stage*.vars);
+stage_walls wall seconds of stages 1-3 from results/timing.txt;
 read_timeseries  fines_timeseries.csv -> {column: array};
 read_dump   one frame of a LIGGGHTS `dump custom` or `dump local` file -> {column: array}, plus
             the time step under the key "_step";
@@ -24,6 +25,19 @@ def read_vars(path):
             if len(w) >= 4 and w[0] == "variable" and w[2] == "equal":
                 out[w[1]] = float(w[3])
     return out
+
+
+def stage_walls(res):
+    """Wall seconds of stages 1-3 from results/timing.txt (nan where missing; of a resumed stage,
+    its latest start)."""
+    t = {}
+    path = os.path.join(res, "timing.txt")
+    if os.path.exists(path):
+        for line in open(path):
+            w = line.split()
+            if len(w) == 2:
+                t[w[0]] = float(w[1])
+    return [t.get("stage%d_end" % k, float("nan")) - t.get("stage%d_start" % k, float("nan")) for k in (1, 2, 3)]
 
 
 def skeleton_summary(results):

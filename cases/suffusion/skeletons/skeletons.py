@@ -39,8 +39,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "analysis"))
 import force_network as fnw  # noqa: E402
 import pore_sections as ps  # noqa: E402
-from suffusion_analysis import PAPER_HEIGHT_M, log_facts, paper_values, stage_walls  # noqa: E402
-from suffusion_io import read_dump, read_vars, shape_info, skeleton_summary  # noqa: E402
+from suffusion_analysis import PAPER_HEIGHT_M, log_facts, paper_values  # noqa: E402
+from suffusion_io import read_dump, read_vars, shape_info, skeleton_summary, stage_walls  # noqa: E402
 
 D_MAX = 0.0068           # the largest coarse grain's equivalent diameter [m] (dem/in.suffusion)
 WITHIN = 0.02            # the goal: each porosity within +-0.02 of the paper's
