@@ -36,8 +36,8 @@ class PairPolyhedronHertzMindlin : public PairHertzMindlin {
   idem::narrowphase::NarrowPhaseOptions narrowPhase_;
   FixPolyhedronShapes* shapes_ = nullptr;
   void beginPairsOf(int i) override;
-  /// The rotation matrix and scaled shape of the neighbour loop's current atom, shared by all its pairs
-  /// (-1: none; only inside compute(), while its orientation is this step's).
+  /// The rotation matrix and scaled shape of the neighbour loop's current atom, shared by all
+  /// its pairs (-1: none; only inside compute(), while its orientation is this step's).
   int outerAtom_ = -1;
   idem::narrowphase::Mat3 outerRotation_;
   const idem::shape::ConvexPolyhedron* outerShape_ = nullptr;

@@ -12,7 +12,7 @@ Vec4 toVec4(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
 Quat toQuat(const Vec4& v) { return Quat(v[0], v[1], v[2], v[3]); }
 
 // Permutation P_k of Miller et al. (2002), eq. 16, applied to a 4-vector (k a template
-// argument: the sub-steps' axes are fixed, and a switch per sub-step cost a third of it).
+// argument: the sub-steps' axes are fixed, so no sub-step selects its permutation at run time).
 template <int k>
 Vec4 permute(const Vec4& a) {
   static_assert(k >= 1 && k <= 3, "principal axes 1-3");
@@ -82,8 +82,9 @@ double rotationalEnergy(const Quat& orientation, const Vec3& principalMoments,
 
 Quat freeRotation(const Quat& orientation, const Vec3& principalMoments,
                   const Vec3& angularMomentum, double dt) {
-  Vec4 q = toVec4(orientation.normalized());
-  const Vec3 lBody = orientation.normalized().toRotationMatrix().transpose() * angularMomentum;
+  const Quat unit = orientation.normalized();
+  Vec4 q = toVec4(unit);
+  const Vec3 lBody = unit.toRotationMatrix().transpose() * angularMomentum;
   Vec4 p = conjugateMomentum(q, lBody);
   rotateAbout<3>(p, q, principalMoments, 0.5 * dt);
   rotateAbout<2>(p, q, principalMoments, 0.5 * dt);

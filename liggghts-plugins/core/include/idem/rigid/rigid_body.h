@@ -37,7 +37,7 @@ Quat freeRotation(const Quat& orientation, const Vec3& principalMoments,
 
 /// sin x and cos x. NO_SQUISH turns a grain by |omega| dt per step, far below kSmallAngle in
 /// any stable DEM run; there the Taylor series to x^9 and x^10 (truncation below 1e-19 relative)
-/// take a third of the instructions of libm's sincos, which was a third of nve/polyhedron's
+/// take under half the instructions of libm's sincos, which was a third of nve/polyhedron's
 /// step. Larger angles go to libm.
 constexpr double kSmallAngle = 0.0625;
 void sinCos(double x, double& s, double& c);
