@@ -204,10 +204,7 @@ double FixWallHertzMindlin::particleSize(int i) const { return 2.0 * atom->radiu
 bool FixWallHertzMindlin::contactOf(int i, const Vec3& point, const Vec3& normal,
                                     idem::contact::Contact& contact) {
   const BodyState body{toVec3(atom->x[i]), toVec3(atom->v[i]), toVec3(atom->omega[i]), atom->rmass[i]};
-  const auto c = idem::contact::sphereWallContact(body, atom->radius[i], point, normal, velocity_);
-  if (!c) return false;
-  contact = *c;
-  return true;
+  return idem::contact::sphereWallContact(body, atom->radius[i], point, normal, velocity_, contact);
 }
 
 void FixWallHertzMindlin::post_create() {
@@ -419,11 +416,12 @@ void FixWallHertzMindlin::meshContacts(int i, std::vector<MeshContact>& out) {
     const auto frame = idem::narrowphase::sphereTriangleFrame(body.position, atom->radius[i],
                                                               mesh_->triangle(cand));
     if (!frame) continue;
-    const auto c = idem::contact::sphereWallContact(
-        body, atom->radius[i], frame->point, frame->normal, mesh_->velocityAt(cand, frame->point));
-    if (!c) continue;
+    idem::contact::Contact c;
+    if (!idem::contact::sphereWallContact(body, atom->radius[i], frame->point, frame->normal,
+                                          mesh_->velocityAt(cand, frame->point), c))
+      continue;
     MeshContact& added = out.emplace_back();
-    added.contact = *c;
+    added.contact = c;
     added.materialType = mesh_->materialType(cand);
     added.key = mesh_->key(cand);
     added.candidate = k;

@@ -365,8 +365,5 @@ bool PairHertzMindlin::contactOf(int a, int b, double* /*geometryHistory*/,
   double** omega = atom->omega;
   const BodyState bodyA{toVec3(x[a]), toVec3(v[a]), toVec3(omega[a]), atom->rmass[a]};
   const BodyState bodyB{toVec3(x[b]), toVec3(v[b]), toVec3(omega[b]), atom->rmass[b]};
-  const auto c = idem::contact::sphereSphereContact(bodyA, atom->radius[a], bodyB, atom->radius[b]);
-  if (!c) return false;
-  contact = *c;
-  return true;
+  return idem::contact::sphereSphereContact(bodyA, atom->radius[a], bodyB, atom->radius[b], contact);
 }

@@ -48,10 +48,10 @@ std::vector<Item> touchingPairs(const std::vector<Atom>& a, std::map<std::pair<i
   for (size_t i = 0; i < a.size(); ++i)
     for (size_t j = i + 1; j < a.size(); ++j) {
       const BodyState bi{a[i].x, a[i].v, a[i].w, a[i].mass}, bj{a[j].x, a[j].v, a[j].w, a[j].mass};
-      const auto c = sphereSphereContact(bi, a[i].radius, bj, a[j].radius);
-      if (!c) continue;
+      Contact c;
+      if (!sphereSphereContact(bi, a[i].radius, bj, a[j].radius, c)) continue;
       auto it = records.emplace(std::make_pair(a[i].id, a[j].id), static_cast<int>(records.size())).first;
-      items.push_back({c->kinematics, it->second});
+      items.push_back({c.kinematics, it->second});
     }
   return items;
 }

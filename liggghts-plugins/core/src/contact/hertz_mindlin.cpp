@@ -188,7 +188,7 @@ struct NormalPart {
   double vn;
   NormalForce hertz;
 };
-NormalPart normalPart(const ContactKinematics& k, const PairParameters& p, ContactForce& out) {
+inline NormalPart normalPart(const ContactKinematics& k, const PairParameters& p, ContactForce& out) {
   const double vn = k.relativeVelocity.dot(k.normal);
   const NormalForce hertz =
       normalForce(k.overlap, -vn, k.equivalentRadius, k.effectiveMass, p, k.dashpotStiffnessRatio);

@@ -132,18 +132,19 @@ Impact collide(Impact c) {
       s->f.setZero();
       s->t.setZero();
     }
-    const auto contact = sphereSphereContact(a.state(), a.r, b.state(), b.r);
-    if (contact) {
+    Contact contact;
+    const bool inContact = sphereSphereContact(a.state(), a.r, b.state(), b.r, contact);
+    if (inContact) {
       touched = true;
       ++c.contactSteps;
-      const ContactForce out = hertzMindlin(contact->kinematics, p, history, c.dt);
+      const ContactForce out = hertzMindlin(contact.kinematics, p, history, c.dt);
       history = out.history;
       const Vec3 force = out.normalForce + out.tangentialForce;
       a.f += force;
       b.f -= force;
-      a.t += contact->leverI.cross(force);  // the whole force at the contact point, as the
-      b.t += contact->leverJ.cross(-force);  // adapters do (the normal part's torque is ~0)
-      c.maxOverlap = std::max(c.maxOverlap, contact->kinematics.overlap);
+      a.t += contact.leverI.cross(force);  // the whole force at the contact point, as the
+      b.t += contact.leverJ.cross(-force);  // adapters do (the normal part's torque is ~0)
+      c.maxOverlap = std::max(c.maxOverlap, contact.kinematics.overlap);
       if (out.normalForceMagnitude > 0.0 && c.mu > 0.0)
         c.maxCoulombRatio = std::max(c.maxCoulombRatio, out.tangentialForce.norm() /
                                                             (c.mu * out.normalForceMagnitude));
@@ -160,7 +161,7 @@ Impact collide(Impact c) {
       c.finite = false;
       break;
     }
-    if (touched && !contact) {
+    if (touched && !inContact) {
       c.separated = true;
       break;
     }
@@ -386,17 +387,17 @@ TEST(HertzMindlinExtremes, OverlapsOfOneTrillionthOfTheRadius) {
       a.mass = b.mass = 1e-5;
       a.position = Vec3(rA + rB - sTarget, 0.0, 0.0);
       a.velocity = Vec3(-1e-3, 0.5, 0.0);
-      const auto contact = sphereSphereContact(a, rA, b, rB);
-      ASSERT_TRUE(contact.has_value()) << "overlap 1e-12 r_min must be detected";
-      const double s = contact->kinematics.overlap;
+      Contact contact;
+      ASSERT_TRUE(sphereSphereContact(a, rA, b, rB, contact)) << "overlap 1e-12 r_min must be detected";
+      const double s = contact.kinematics.overlap;
       const double resolution = std::nextafter(rA + rB, 10.0) - (rA + rB);  // ulp(2R)
       EXPECT_NEAR(s, sTarget, 2.0 * resolution);
       TangentialHistory h;
       for (int step = 0; step < 200; ++step) {
-        const ContactForce out = hertzMindlin(contact->kinematics, p, h, 1e-9);
+        const ContactForce out = hertzMindlin(contact.kinematics, p, h, 1e-9);
         h = out.history;
         ASSERT_TRUE(out.normalForce.allFinite() && out.tangentialForce.allFinite());
-        const double hertz = 4.0 / 3.0 * p.reducedModulus * std::sqrt(contact->kinematics.equivalentRadius) * std::pow(s, 1.5);
+        const double hertz = 4.0 / 3.0 * p.reducedModulus * std::sqrt(contact.kinematics.equivalentRadius) * std::pow(s, 1.5);
         EXPECT_NEAR(out.normalForceMagnitude, hertz, 1e-12 * hertz);  // e = 1: no dashpot
         EXPECT_LE(out.tangentialForce.norm(), 10.0 * out.normalForceMagnitude * (1.0 + 1e-12));
       }
