@@ -171,8 +171,10 @@ namespace {
 // covers a memory latency).
 constexpr long kPrefetchAhead = 8;
 inline void prefetchRecord(const double* record, int size) {
-  __builtin_prefetch(record);
-  __builtin_prefetch(record + size - 1);  // a record may straddle two cache lines
+  // every cache line the record touches: a polyhedral pair's (15 doubles) spans three lines
+  // at seven of its eight offsets
+  for (int k = 0; k < size; k += 8) __builtin_prefetch(record + k);
+  __builtin_prefetch(record + size - 1);
 }
 }  // namespace
 

@@ -1,6 +1,7 @@
 // FAST method: warm-started GJK, EPA, support-function depth, clipped contact point.
 // See idem/narrowphase/gjk_epa.h (algorithms, deviations) and contact_manifold.h.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -55,9 +56,15 @@ SeparationCache SeparationCache::fromArray(const double* in) {
   c.hintI = static_cast<int>(w3 % kIndexBase);
   c.hintJ = static_cast<int>((w3 / kIndexBase) % kIndexBase);
   c.simplexSize = static_cast<int>(std::min<std::uint64_t>(w3 / kPairBase, 4));
-  const std::uint64_t pairs[4] = {w4 % kPairBase, w4 / kPairBase, w5 % kPairBase, w5 / kPairBase};
-  for (int k = 0; k < 4; ++k)
-    c.simplex[k] = {static_cast<int>(pairs[k] % kIndexBase), static_cast<int>(pairs[k] / kIndexBase)};
+  // Each slot straight from its word: through an array of the four pairs, the compiler packed
+  // them with two scalar stores and one vector load, which waits for both (no forwarding).
+  auto vertexPair = [](std::uint64_t pair) {
+    return std::array<int, 2>{static_cast<int>(pair % kIndexBase), static_cast<int>(pair / kIndexBase)};
+  };
+  c.simplex[0] = vertexPair(w4 % kPairBase);
+  c.simplex[1] = vertexPair(w4 / kPairBase);
+  c.simplex[2] = vertexPair(w5 % kPairBase);
+  c.simplex[3] = vertexPair(w5 / kPairBase);
   return c;
 }
 
