@@ -19,7 +19,7 @@ RUNDIR/analysis for one RUNDIR):
                  time, stage 1 and 2 wall times, the run's date, commit and load;
   skeletons.md   mean, min-max and standard deviation over seeds per shape (the case's protocol), beside
                  the paper's porosity, the difference, within +-0.02, the ordering of the means
-                 against the paper's, the variants (TWIST patch, REACH 1) against the same seed without;
+                 against the paper's, the variants (TWIST patch) against the same seed without;
   skeletons_profile.csv  porosity of 2 mm layers (true shapes) against height, per shape and seed;
   skeletons.png  porosity per shape with its seeds and the paper's value (+-0.02), height, and the
                  porosity profile over height (mean over seeds) per shape.
@@ -46,7 +46,7 @@ D_MAX = 0.0068           # the largest coarse grain's equivalent diameter [m] (d
 WITHIN = 0.02            # the goal: each porosity within +-0.02 of the paper's
 SEED_DEFAULT = "86028121"  # dem/in.suffusion
 # variants of the protocol a study compares with the case's (dem/polyhedron.styles, dem/in.suffusion)
-VARIANT_DEFAULTS = {"TWIST": "off", "REACH": "0"}
+VARIANT_DEFAULTS = {"TWIST": "off"}
 
 
 # ---- one skeleton ----------------------------------------------------------------------------
