@@ -6,22 +6,6 @@
 
 namespace idem::narrowphase::detail {
 
-SupportPoint minkowskiPoint(const PosedPair& pair, int ia, int ib) {
-  SupportPoint s;
-  s.ia = ia;
-  s.ib = ib;
-  s.a = vertexWorld(pair.i, pair.Ri, ia);
-  s.b = vertexWorld(pair.j, pair.Rj, ib);
-  s.w = s.a - s.b;
-  return s;
-}
-
-SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ) {
-  hintI = supportIndexWorld(pair.i, pair.Ri, d, hintI);
-  hintJ = supportIndexWorld(pair.j, pair.Rj, -d, hintJ);
-  return minkowskiPoint(pair, hintI, hintJ);
-}
-
 namespace {
 
 /// The closest point of the simplex to the origin as barycentric weights over a reduced

@@ -91,10 +91,25 @@ struct SupportPoint {
   int ia = -1, ib = -1;  ///< vertex indices (exact identity of the point for polytopes)
 };
 
-/// Support point of A - B in direction d; hints are updated with the vertices found.
-SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ);
 /// The point of A - B of vertex ia of body i and vertex ib of body j, at the current poses.
-SupportPoint minkowskiPoint(const PosedPair& pair, int ia, int ib);
+/// Inline, as minkowskiSupport: a SupportPoint returned from a call is written by scalar
+/// stores and read back by the caller's vector loads, which wait for them (no forwarding).
+inline SupportPoint minkowskiPoint(const PosedPair& pair, int ia, int ib) {
+  SupportPoint s;
+  s.ia = ia;
+  s.ib = ib;
+  s.a = vertexWorld(pair.i, pair.Ri, ia);
+  s.b = vertexWorld(pair.j, pair.Rj, ib);
+  s.w = s.a - s.b;
+  return s;
+}
+
+/// Support point of A - B in direction d; hints are updated with the vertices found.
+inline SupportPoint minkowskiSupport(const PosedPair& pair, const Vec3& d, int& hintI, int& hintJ) {
+  hintI = supportIndexWorld(pair.i, pair.Ri, d, hintI);
+  hintJ = supportIndexWorld(pair.j, pair.Rj, -d, hintJ);
+  return minkowskiPoint(pair, hintI, hintJ);
+}
 
 struct Simplex {
   std::array<SupportPoint, 4> p;
