@@ -11,6 +11,7 @@
 #include "eigen_adapters.h"
 #include "error.h"
 #include "fix_contact_history_idem.h"
+#include "idem/narrowphase/filter_plate.h"
 #include "force.h"
 #include "group.h"
 #include "idem/contact/sphere_contact.h"
@@ -75,7 +76,7 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
     const char* key = arg[iarg];
     if (primitive_ == Primitive::Mesh &&
         (!strcmp(key, "material") || !strcmp(key, "velocity") || !strcmp(key, "servo") ||
-         !strcmp(key, "permeable") || !strcmp(key, "side")))
+         !strcmp(key, "permeable") || !strcmp(key, "bars") || !strcmp(key, "side")))
       fail(std::string("keyword ") + key +
            " does not apply to a mesh wall (its material is the "
            "type of its fix mesh/surface, its motion that of fix move/mesh)");
@@ -119,9 +120,19 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       if (iarg + 1 >= narg) fail("keyword permeable needs an OPENING (a length) or 'sealed'");
       setOpening(arg[iarg + 1], (std::string(style) + ": permeable").c_str());
       iarg += 2;
+    } else if (!strcmp(key, "bars")) {
+      if (iarg + 1 >= narg) fail("keyword bars needs a WIDTH (a length)");
+      if (primitive_ == Primitive::ZCylinder) fail("bars applies to planes only");
+      bars_ = force->numeric(FLERR, arg[iarg + 1]);
+      if (!(bars_ >= 0.0)) fail("bars WIDTH must be >= 0 (0: no plate, the ideal filter)");
+      if (bars_ > 0.0 && !strcmp(style, "fix wall/polyhedron"))
+        fail("bars WIDTH > 0 (a filter plate with square holes) applies to spheres only, fix "
+             "wall/hertz/mindlin; a polyhedral wall's permeable plane is the ideal filter");
+      barsGiven_ = true;
+      iarg += 2;
     } else {
       fail(std::string("unknown keyword '") + key +
-           "'; accepted: material, velocity, side, servo, permeable, " +
+           "'; accepted: material, velocity, side, servo, permeable, bars, " +
            (strcmp(style, "fix wall/polyhedron") ? "" : "dashpot effective|corners, ") +
            idem::liggghts::HertzMindlinOptions::keywordList());
     }
@@ -129,6 +140,8 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
   if (mesh_ && options_.twisting != idem::contact::TwistingModel::Off)
     fail("twisting_friction applies to primitive walls only (not yet to mesh walls)");
   if (mesh_ && cornerDashpot_) fail("dashpot corners applies to primitive walls only (not yet to mesh walls)");
+  if (barsGiven_ && !permeableGiven_)
+    fail("bars describes the plate of a permeable wall: give permeable OPENING or permeable sealed too");
   if (servo_ && velocity_[axis()] != 0.0)
     fail("servo and a velocity along the wall normal exclude each other");
   vector_flag = 1;
@@ -196,6 +209,7 @@ void FixWallHertzMindlin::setOpening(const char* value, const char* context) {
     fail("applies to planes only");
   const bool sealed = !strcmp(value, "sealed");
   opening_ = sealed ? -1.0 : force->numeric(FLERR, value);
+  permeableGiven_ = true;
   if (!sealed && !(opening_ > 0.0)) fail("OPENING must be > 0");
 }
 
@@ -326,8 +340,27 @@ bool FixWallHertzMindlin::touching(int i, idem::contact::Contact& contact) {
   if (!wallFrame(x, point, normal)) return false;
   // first phase: the bounding sphere (quick reject), then the size filter, then the body
   if ((x - point).dot(normal) >= radius) return false;
-  if (opening_ > 0.0 && particleSize(i) <= opening_) return false;
+  if (opening_ > 0.0 && particleSize(i) <= opening_) {  // small enough for a hole
+    if (!(bars_ > 0.0)) return false;                     // the ideal filter: no plate
+    if (!plateFrame(x, radius, point, normal)) return false;
+  }
   return contactOf(i, point, normal, contact);
+}
+
+bool FixWallHertzMindlin::plateFrame(const Vec3& x, double radius, Vec3& point,
+                                     Vec3& normal) const {
+  // the plate moves with the wall, holes and all
+  const int d = axis(), a = (d + 1) % 3, b = (d + 2) % 3;
+  const Eigen::Vector2d toSolid = idem::narrowphase::offsetToSolid(
+      {opening_, bars_}, x[a] - displacement_[a], x[b] - displacement_[b]);
+  if (toSolid.isZero()) return true;  // over a bar: the plane's point and normal
+  point[a] += toSolid[0];
+  point[b] += toSolid[1];
+  const Vec3 toCentre = x - point;  // from the hole's rim
+  const double distance = toCentre.norm();
+  if (!(distance < radius)) return false;
+  normal = toCentre / distance;
+  return true;
 }
 
 void FixWallHertzMindlin::applyToAtom(int i, const Vec3& force, const Vec3& moment) {

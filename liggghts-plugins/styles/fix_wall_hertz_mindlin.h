@@ -89,6 +89,11 @@ class FixWallHertzMindlin : public Fix {
  private:
   void parseServo(int narg, char** arg, int& iarg);
   void setOpening(const char* value, const char* context);
+  /// A particle small enough for a hole of a plate with bars (keyword bars): the point of the
+  /// plate's solid part closest to centre x and the normal from it, given the plane's point and
+  /// normal (idem/narrowphase/filter_plate.h); false if that point is a radius or more away.
+  bool plateFrame(const idem::contact::Vec3& x, double radius, idem::contact::Vec3& point,
+                  idem::contact::Vec3& normal) const;
   int axis() const;  // 0, 1, 2 for x/y/zplane
   void collectCandidates();
 
@@ -129,6 +134,10 @@ class FixWallHertzMindlin : public Fix {
   double servoTarget_ = 0.0, servoGain_ = 0.0, servoVmax_ = 0.0;
   // size-selective filter: particles with particleSize() <= opening pass through
   double opening_ = -1.0;  // < 0: sealed
+  bool permeableGiven_ = false, barsGiven_ = false;
+  // bars: the filter is a plate with square holes of side opening_ between bars this wide
+  // (0: no plate, the ideal size-selective filter)
+  double bars_ = 0.0;
   idem::contact::Vec3 displacement_ = idem::contact::Vec3::Zero();
   idem::liggghts::HertzMindlinOptions options_;
   idem::liggghts::HertzMindlinMaterials materials_;
