@@ -5,7 +5,7 @@
 # square holes, in.plate) on 1 and 2 ranks: a fine over a hole's middle passes, one over a bar is
 # stopped on the plate, one whose centre is in a hole but within a radius of the rim is pushed
 # by the rim towards the hole's middle and passes; a grain larger than the opening is stopped on
-# the plane. Bad input for bars gets its error.
+# the plane. Bad input for bars gets its error; a polyhedral wall takes only bars 0.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
@@ -15,7 +15,7 @@ cd "$work"
 "$exe" -in "$here/in.plate" -log none > plate1 2>&1 || { tail plate1; echo "FAIL: in.plate did not run"; exit 1; }
 mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.plate" -log none > plate2 2>&1 \
   || { tail plate2; echo "FAIL: in.plate did not run on 2 ranks"; exit 1; }
-for c in 1 2 3; do "$exe" -in "$here/in.bad" -var CASE $c -log none > bad$c 2>&1; done
+for c in 1 2 3 4 5; do "$exe" -in "$here/in.bad" -var CASE $c -log none > bad$c 2>&1; done
 /usr/bin/python3 - <<'PY'
 import sys
 open_ = next(l.split() for l in open("out") if l.startswith("OPEN"))
@@ -39,10 +39,13 @@ for ranks, f in ((1, "plate1"), (2, "plate2")):
     ]
 a, b = plate("plate1"), plate("plate2")
 checks.append((max(abs(p - q) for p, q in zip(a, b)) < 1e-9, "1 and 2 ranks give the same positions (to 1e-9 m)"))
-expected = {1: "give permeable OPENING or permeable sealed too", 2: "bars WIDTH must be >= 0", 3: "bars applies to planes only"}
+expected = {1: "give permeable OPENING or permeable sealed too", 2: "bars WIDTH must be >= 0",
+            3: "bars applies to planes only", 4: "applies to spheres only, fix wall/hertz/mindlin"}
 for c, text in expected.items():
     out = open(f"bad{c}", errors="replace").read()
-    checks.append((text in out, f"bad input {c}: error '{text}'"))
+    checks.append((text in out and "ACCEPTED" not in out, f"bad input {c}: error '{text}'"))
+out5 = open("bad5", errors="replace").read()
+checks.append(("ACCEPTED" in out5 and "ERROR" not in out5, "wall/polyhedron accepts bars 0 (the ideal filter)"))
 fails = 0
 for ok, text in checks:
     print(("ok   " if ok else "FAIL ") + text); fails += not ok
