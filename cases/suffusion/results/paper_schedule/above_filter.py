@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""The fines above the top filter, split into those in transit from the inlet and those held.
+
+    /usr/bin/python3 above_filter.py RESULTS_DIR [--useep 0.02] [--out above_filter.csv]
+
+RESULTS_DIR is a shape's stage-3 results folder of cases/suffusion/run.sh (particles_<step>.dump
+every NCONTACTS steps, stage3.vars). A fine above the filter (z > zPlate) is *in transit* when it
+still moves down faster than half the seepage velocity (the inlet's stream: it enters at USEEP and
+has not met anything), else *held* (it has stopped on the skeleton's top or on other fines). For
+the held ones: how many within 1 mm of the filter, between 1 and 3 mm, and the highest [mm].
+"""
+import argparse, glob, os, re
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("results")
+ap.add_argument("--useep", type=float, default=0.02)
+ap.add_argument("--out", default="above_filter.csv")
+a = ap.parse_args()
+vars_ = dict(re.findall(r"variable (\w+) equal (\S+)", open(os.path.join(a.results, "stage3.vars")).read()))
+z0, s0, dt = float(vars_["zPlate"]), int(vars_["S0"]), float(vars_["DT3"])
+
+def atoms(path):
+    with open(path) as fh:
+        for i, line in enumerate(fh):
+            if line.startswith("ITEM: ATOMS"):
+                names, skip = line.split()[2:], i + 1
+                break
+    d = np.loadtxt(path, skiprows=skip, ndmin=2)
+    return {n: d[:, k] for k, n in enumerate(names)}
+
+steps = sorted(int(re.search(r"_(\d+)\.dump$", f).group(1)) for f in glob.glob(os.path.join(a.results, "particles_*.dump")))
+with open(a.out, "w") as out:
+    out.write(f"# above_filter.py {a.results} (zPlate {z0} m, S0 {s0}, DT3 {dt} s, in transit: vz < -{a.useep / 2} m/s)\n")
+    out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm\n")
+    for step in steps:
+        if step < s0:
+            continue
+        p = atoms(os.path.join(a.results, f"particles_{step}.dump"))
+        above = (p["type"] == 2) & (p["z"] > z0)
+        transit = above & (p["vz"] < -0.5 * a.useep)
+        held = above & ~transit
+        h = (p["z"][held] - z0) * 1e3
+        out.write(f"{(step - s0) * dt:.3f},{above.sum()},{transit.sum()},{held.sum()},{(h < 1).sum()},"
+                  f"{((h >= 1) & (h < 3)).sum()},{(h >= 3).sum()},{h.max() if h.size else 0:.2f}\n")
+print(f"above_filter: {a.out}")
