@@ -4,7 +4,8 @@
     /usr/bin/python3 above_filter.py RESULTS_DIR [--useep 0.02] [--out above_filter.csv]
 
 RESULTS_DIR is a shape's stage-3 results folder of cases/suffusion/run.sh (particles_<step>.dump
-every NCONTACTS steps, stage3.vars). A fine above the filter (z > zPlate) is *in transit* when it
+every NCONTACTS steps, stage3.vars; of a run still going, stage2.vars and stage3_start.vars, and
+--dt3 the stage-3 time step). A fine above the filter (z > zPlate) is *in transit* when it
 still moves down faster than half the seepage velocity (the inlet's stream: it enters at USEEP and
 has not met anything), else *held* (it has stopped on the skeleton's top or on other fines). For
 the held ones: how many within 1 mm of the filter, between 1 and 3 mm, and the highest [mm].
@@ -16,8 +17,18 @@ ap = argparse.ArgumentParser()
 ap.add_argument("results")
 ap.add_argument("--useep", type=float, default=0.02)
 ap.add_argument("--out", default="above_filter.csv")
+ap.add_argument("--dt3", type=float, help="stage 3's time step [s], for a run without stage3.vars yet")
 a = ap.parse_args()
-vars_ = dict(re.findall(r"variable (\w+) equal (\S+)", open(os.path.join(a.results, "stage3.vars")).read()))
+def read_vars(*names):
+    text = "".join(open(os.path.join(a.results, n)).read() for n in names)
+    return dict(re.findall(r"variable (\w+) equal (\S+)", text))
+if os.path.exists(os.path.join(a.results, "stage3.vars")):
+    vars_ = read_vars("stage3.vars")
+else:  # still running
+    if a.dt3 is None:
+        ap.error("no stage3.vars (the run is still going): give --dt3")
+    vars_ = read_vars("stage2.vars", "stage3_start.vars")
+    vars_["DT3"] = a.dt3
 z0, s0, dt = float(vars_["zPlate"]), int(vars_["S0"]), float(vars_["DT3"])
 
 def atoms(path):
