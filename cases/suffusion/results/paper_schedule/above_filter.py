@@ -8,7 +8,8 @@ every NCONTACTS steps, stage3.vars; of a run still going, stage2.vars and stage3
 --dt3 the stage-3 time step). A fine above the filter (z > zPlate) is *in transit* when it
 still moves down faster than half the seepage velocity (the inlet's stream: it enters at USEEP and
 has not met anything), else *held* (it has stopped on the skeleton's top or on other fines). For
-the held ones: how many within 1 mm of the filter, between 1 and 3 mm, and the highest [mm].
+the held ones: how many within 1 mm of the filter, between 1 and 3 mm, and the highest [mm]; and
+per fines diameter, the share of the present fines of that diameter that are held.
 """
 import argparse, glob, os, re
 import numpy as np
@@ -43,15 +44,25 @@ def atoms(path):
 steps = sorted(int(re.search(r"_(\d+)\.dump$", f).group(1)) for f in glob.glob(os.path.join(a.results, "particles_*.dump")))
 with open(a.out, "w") as out:
     out.write(f"# above_filter.py {a.results} (zPlate {z0} m, S0 {s0}, DT3 {dt} s, in transit: vz < -{a.useep / 2} m/s)\n")
-    out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm\n")
+    diameters = None
     for step in steps:
         if step < s0:
             continue
         p = atoms(os.path.join(a.results, f"particles_{step}.dump"))
+        if diameters is None:  # the fines' sizes, from the last dump (every size present)
+            last = atoms(os.path.join(a.results, f"particles_{steps[-1]}.dump"))
+            diameters = sorted(set(np.round(last["diameter"][last["type"] == 2] * 1e3, 3)))
+            out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm,"
+                      + ",".join(f"held_share_d{d:g}mm" for d in diameters) + "\n")
         above = (p["type"] == 2) & (p["z"] > z0)
         transit = above & (p["vz"] < -0.5 * a.useep)
         held = above & ~transit
         h = (p["z"][held] - z0) * 1e3
         out.write(f"{(step - s0) * dt:.3f},{above.sum()},{transit.sum()},{held.sum()},{(h < 1).sum()},"
-                  f"{((h >= 1) & (h < 3)).sum()},{(h >= 3).sum()},{h.max() if h.size else 0:.2f}\n")
+                  f"{((h >= 1) & (h < 3)).sum()},{(h >= 3).sum()},{h.max() if h.size else 0:.2f}")
+        d = np.round(p["diameter"] * 1e3, 3)
+        for dk in diameters:
+            present = (p["type"] == 2) & (d == dk)
+            out.write(f",{held[present].sum() / present.sum() if present.sum() else 0:.4f}")
+        out.write("\n")
 print(f"above_filter: {a.out}")
