@@ -64,6 +64,14 @@ def read_timeseries(path):
     return {k: data[:, i] for i, k in enumerate(head)}
 
 
+def inserted_shares(path):
+    """A fines time series (read_timeseries) from its first inserted fine on: the times, and a
+    function column -> that column as a share of the inserted fines [%]."""
+    series = read_timeseries(path)
+    keep = series["inserted"] > 0
+    return series["t"][keep], lambda name: 100.0 * series[name][keep] / series["inserted"][keep]
+
+
 def read_dump(path):
     """A LIGGGHTS custom or local dump (one frame) -> dict column -> array; "_step" the step."""
     with open(path) as f:

@@ -2,21 +2,14 @@
 inserted fines above the top filter, permeable (below it) and out of the bottom against time, with
 the paper's values at 12 s; ideal filters (to 12 s) and, if sphere_bars_fines_timeseries.csv is
 here, filter plates with 1 mm bars (as far as that run went). Usage: /usr/bin/python3 plot.py  (reads and writes beside it)."""
-import csv, os
+import os, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 here = os.path.dirname(os.path.abspath(__file__))
-def shares(path):
-    rows = [r for r in csv.reader(l for l in open(path) if not l.startswith("#"))]
-    head = rows[0]
-    data = [list(map(float, r)) for r in rows[1:] if r[0] != head[0]]
-    col = {name: k for k, name in enumerate(head)}
-    data = [r for r in data if r[col["inserted"]] > 0]
-    t = [r[col["t"]] for r in data]
-    return t, lambda name: [100.0 * r[col[name]] / r[col["inserted"]] for r in data]
-
+sys.path.insert(0, os.path.join(here, "..", "..", "analysis"))
+from suffusion_io import inserted_shares as shares  # noqa: E402
 fig, ax = plt.subplots(figsize=(7, 4.2))
 t, share = shares(os.path.join(here, "sphere_fines_timeseries.csv"))
 for name, label, colour, paper in (("permeable", "permeable (below the top filter)", "C0", 62.11),
