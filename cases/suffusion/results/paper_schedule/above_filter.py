@@ -11,8 +11,11 @@ has not met anything), else *held* (it has stopped on the skeleton's top or on o
 the held ones: how many within 1 mm of the filter, between 1 and 3 mm, and the highest [mm]; and
 per fines diameter, the share of the present fines of that diameter that are held.
 """
-import argparse, glob, os, re
+import argparse, glob, os, re, sys
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
+from suffusion_io import read_dump, read_vars  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("results")
@@ -20,40 +23,25 @@ ap.add_argument("--useep", type=float, default=0.02)
 ap.add_argument("--out", default="above_filter.csv")
 ap.add_argument("--dt3", type=float, help="stage 3's time step [s], for a run without stage3.vars yet")
 a = ap.parse_args()
-def read_vars(*names):
-    text = "".join(open(os.path.join(a.results, n)).read() for n in names)
-    return dict(re.findall(r"variable (\w+) equal (\S+)", text))
-if os.path.exists(os.path.join(a.results, "stage3.vars")):
-    vars_ = read_vars("stage3.vars")
+at = lambda name: os.path.join(a.results, name)
+if os.path.exists(at("stage3.vars")):
+    v = read_vars(at("stage3.vars"))
 else:  # still running
     if a.dt3 is None:
         ap.error("no stage3.vars (the run is still going): give --dt3")
-    vars_ = read_vars("stage2.vars", "stage3_start.vars")
-    vars_["DT3"] = a.dt3
-z0, s0, dt = float(vars_["zPlate"]), int(vars_["S0"]), float(vars_["DT3"])
+    v = {**read_vars(at("stage2.vars")), **read_vars(at("stage3_start.vars")), "DT3": a.dt3}
+z0, s0, dt = v["zPlate"], int(v["S0"]), v["DT3"]
 
-def atoms(path):
-    with open(path) as fh:
-        for i, line in enumerate(fh):
-            if line.startswith("ITEM: ATOMS"):
-                names, skip = line.split()[2:], i + 1
-                break
-    d = np.loadtxt(path, skiprows=skip, ndmin=2)
-    return {n: d[:, k] for k, n in enumerate(names)}
-
-steps = sorted(int(re.search(r"_(\d+)\.dump$", f).group(1)) for f in glob.glob(os.path.join(a.results, "particles_*.dump")))
+steps = sorted(s for s in (int(re.search(r"_(\d+)\.dump$", f).group(1)) for f in glob.glob(at("particles_*.dump")))
+               if s >= s0)
+last = read_dump(at(f"particles_{steps[-1]}.dump"))  # every fines size is present in it
+diameters = sorted(set(np.round(last["diameter"][last["type"] == 2] * 1e3, 3)))
 with open(a.out, "w") as out:
     out.write(f"# above_filter.py {a.results} (zPlate {z0} m, S0 {s0}, DT3 {dt} s, in transit: vz < -{a.useep / 2} m/s)\n")
-    diameters = None
+    out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm,"
+              + ",".join(f"held_share_d{d:g}mm" for d in diameters) + "\n")
     for step in steps:
-        if step < s0:
-            continue
-        p = atoms(os.path.join(a.results, f"particles_{step}.dump"))
-        if diameters is None:  # the fines' sizes, from the last dump (every size present)
-            last = atoms(os.path.join(a.results, f"particles_{steps[-1]}.dump"))
-            diameters = sorted(set(np.round(last["diameter"][last["type"] == 2] * 1e3, 3)))
-            out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm,"
-                      + ",".join(f"held_share_d{d:g}mm" for d in diameters) + "\n")
+        p = last if step == steps[-1] else read_dump(at(f"particles_{step}.dump"))
         above = (p["type"] == 2) & (p["z"] > z0)
         transit = above & (p["vz"] < -0.5 * a.useep)
         held = above & ~transit
