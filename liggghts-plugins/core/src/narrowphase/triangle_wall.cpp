@@ -106,6 +106,56 @@ bool footOnTriangle(const WallTriangle& t, const Vec3& x) {
   return true;
 }
 
+/// Whether edge k of t is a rim of the mesh: an active edge whose side plane is perpendicular to
+/// the triangle (a boundary edge; a convex crease has a bisector side plane).
+bool isRim(const WallTriangle& t, int k) {
+  return t.edgeActive[k] && std::abs(t.sideNormal[k].dot(t.normal)) < 1e-9;
+}
+
+/// Adds to `part` a spring of depth d^{3/2} at arm (relative to the particle centre).
+void addSpring(SpringPart& part, double depth, const Vec3& arm) {
+  const double w = depth * std::sqrt(depth);
+  part.weight += w;
+  part.weightedPoint += w * arm;
+  part.deepestDepth = std::max(part.deepestDepth, depth);
+  ++part.vertices;
+}
+
+/// The rim crossings of t (triangle_wall.h): where an edge of the particle crosses the side
+/// plane of one of t's rims below t's plane and inside its other side planes, a spring of the
+/// edge's depth there (linear between its corners' depths, depth(k) > 0 below the plane).
+template <class Depth>
+int addRimCrossings(SpringPart& part, const Body& particle, const std::vector<Vec3>& arms,
+                    const WallTriangle& t, Depth depth) {
+  const Vec3& c = particle.pose.position;
+  int added = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!isRim(t, k)) continue;
+    const Vec3& m = t.sideNormal[k];
+    const double centreSide = m.dot(c - t.sidePoint[k]);
+    for (const shape::Edge& e : particle.shape->edges()) {
+      const double da = depth(e[0]), db = depth(e[1]);
+      if (!(da > 0.0 || db > 0.0)) continue;
+      const double ha = centreSide + m.dot(arms[e[0]]), hb = centreSide + m.dot(arms[e[1]]);
+      if ((ha >= 0.0) == (hb >= 0.0)) continue;  // both inside the rim or both beyond it
+      const double s = ha / (ha - hb);
+      const double d = da + s * (db - da);
+      if (!(d > 0.0)) continue;
+      const Vec3 arm = arms[e[0]] + s * (arms[e[1]] - arms[e[0]]);
+      bool inside = true;
+      for (int j = 0; j < 3 && inside; ++j) {
+        if (j == k) continue;
+        const double h = t.sideNormal[j].dot(c + arm - t.sidePoint[j]);
+        inside = h > 0.0 || (h == 0.0 && t.ownsEdge[j]);
+      }
+      if (!inside) continue;
+      addSpring(part, d, arm);
+      ++added;
+    }
+  }
+  return added;
+}
+
 /// The point of edge k (node k to node k+1) closest to x.
 Vec3 closestOnEdge(const WallTriangle& t, int k, const Vec3& x) {
   const Vec3 p = t.node[k], e = t.node[(k + 1) % 3] - p;
@@ -180,15 +230,12 @@ SpringPart triangleSprings(const Body& particle, const std::vector<Vec3>& arms,
   part.normal = normalTowards(t, c);
   part.planePoint = t.node[0];
   const double centreHeight = part.normal.dot(c - t.node[0]);
-  for (const Vec3& arm : arms) {
-    const double depth = -(centreHeight + part.normal.dot(arm));  // relative to the centre
-    if (!(depth > 0.0) || !inRegion(t, c + arm)) continue;
-    const double w = depth * std::sqrt(depth);
-    part.weight += w;
-    part.weightedPoint += w * arm;
-    part.deepestDepth = std::max(part.deepestDepth, depth);
-    ++part.vertices;
+  const auto depthOf = [&](int k) { return -(centreHeight + part.normal.dot(arms[k])); };
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    const double depth = depthOf(static_cast<int>(k));
+    if (depth > 0.0 && inRegion(t, c + arms[k])) addSpring(part, depth, arms[k]);
   }
+  addRimCrossings(part, particle, arms, t, depthOf);
   return part;
 }
 
@@ -205,6 +252,7 @@ void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& 
     f.depth[k] = -(centreHeight + f.sum.normal.dot(arms[k]));  // relative to the centre
     if (f.depth[k] > 0.0) f.open.push_back(static_cast<int>(k));
   }
+  f.penetrating = static_cast<int>(f.open.size());
 }
 
 bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance) {
@@ -223,16 +271,13 @@ int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& 
       ++m;
       continue;
     }
-    const double d = f.depth[k], w = d * std::sqrt(d);
-    f.sum.weight += w;
-    f.sum.weightedPoint += w * arms[k];
-    f.sum.deepestDepth = std::max(f.sum.deepestDepth, d);
-    ++f.sum.vertices;
+    addSpring(f.sum, f.depth[k], arms[k]);
     ++added;
     f.open[m] = f.open.back();  // taken: no other triangle of the plane holds it
     f.open.pop_back();
   }
-  return added;
+  if (f.penetrating == 0) return added;  // no corner below the plane: no edge crosses below it
+  return added + addRimCrossings(f.sum, particle, arms, t, [&f](int k) { return f.depth[k]; });
 }
 
 bool coplanar(const WallTriangle& a, const WallTriangle& b, double cosAngle, double distance) {

@@ -1,5 +1,5 @@
 // A polyhedron against mesh triangles (triangle_wall.h): a flat mesh against the primitive plane,
-// the bisector regions at a crease, the separating-axis contact at an active edge against the
+// a face across a narrow strip and over a rim (the rim crossings), the bisector regions at a crease, the separating-axis contact at an active edge against the
 // analytic depth, spheres on a flat mesh; under random rigid motions of the whole scene.
 #include <gtest/gtest.h>
 
@@ -28,13 +28,15 @@ WallTriangle meshTriangle(const std::array<Vec3, 3>& node,
   return t;
 }
 
-/// The flat square [-a, a]^2 at z = 0, cut into n x n squares of two triangles, moved by (Q, p).
-std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p) {
+/// The flat rectangle [-ax, ax] x [-ay, ay] at z = 0, cut into n x n rectangles of two
+/// triangles, moved by (Q, p); with `activeRim` its boundary edges are active (LIGGGHTS's rim).
+std::vector<WallTriangle> flatRectangle(double ax, double ay, int n, const Quat& Q, const Vec3& p,
+                                        bool activeRim) {
   std::vector<std::array<Vec3, 3>> nodes;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const double x0 = -a + 2 * a * i / n, x1 = -a + 2 * a * (i + 1) / n;
-      const double y0 = -a + 2 * a * j / n, y1 = -a + 2 * a * (j + 1) / n;
+      const double x0 = -ax + 2 * ax * i / n, x1 = -ax + 2 * ax * (i + 1) / n;
+      const double y0 = -ay + 2 * ay * j / n, y1 = -ay + 2 * ay * (j + 1) / n;
       nodes.push_back({Vec3(x0, y0, 0), Vec3(x1, y0, 0), Vec3(x1, y1, 0)});
       nodes.push_back({Vec3(x0, y0, 0), Vec3(x1, y1, 0), Vec3(x0, y1, 0)});
     }
@@ -57,8 +59,15 @@ std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p
       }
     }
     tris.push_back(meshTriangle(nodes[k], neighbour, owns));
+    if (activeRim)
+      for (int e = 0; e < 3; ++e) tris.back().edgeActive[e] = !neighbour[e];
   }
   return tris;
+}
+
+/// The flat square [-a, a]^2 at z = 0, cut into n x n squares of two triangles, moved by (Q, p).
+std::vector<WallTriangle> flatGrid(double a, int n, const Quat& Q, const Vec3& p) {
+  return flatRectangle(a, a, n, Q, p, false);
 }
 
 /// The boundary edges and corners of flatGrid(a, ...) (unmoved) made active, as LIGGGHTS marks
@@ -160,6 +169,107 @@ TEST(TriangleWall, FacetSpringsAreTheSumOfTheTriangles) {
     EXPECT_NEAR(facet.sum.weight, sum.weight, 1e-12 * (1 + sum.weight));
     EXPECT_NEAR((facet.sum.weightedPoint - sum.weightedPoint).norm(), 0.0,
                 1e-12 * (1 + sum.weight));
+  }
+}
+
+/// The facet springs of `mesh` (one plane) against the body, gathered as fix wall/polyhedron does.
+SpringPart facetSprings(const Body& body, const std::vector<WallTriangle>& mesh) {
+  std::vector<Vec3> arms;
+  cornerArms(body, rotationOf(body), arms);
+  FacetSprings facet;
+  beginFacet(facet, body, arms, mesh[0]);
+  for (const WallTriangle& t : mesh) addTriangle(facet, body, arms, t);
+  return facet.sum;
+}
+
+/// The strip [-w/2, w/2] x [-a, a] of n x n rectangles, its rims active, moved by (Q, p).
+std::vector<WallTriangle> strip(double w, double a, int n, const Quat& Q, const Vec3& p) {
+  return flatRectangle(0.5 * w, a, n, Q, p, true);
+}
+
+TEST(TriangleWall, FaceAcrossANarrowStripIsCarriedAtTheStrip) {
+  // an aligned box (1 x 1 x 0.5) pressed a depth d into a strip 0.4 wide, centred at x0 across
+  // it: no corner is over the strip, and the springs are the four crossings of the box's bottom
+  // edges with the strip's rims: effective depth (4 d^{3/2})^{2/3} as for the face on a plane,
+  // load centre at the strip's middle below the box (x = 0, y = 0)
+  std::mt19937_64 rng(17);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 1.0, 0.5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Vec3 p(uniform(rng, -3, 3), uniform(rng, -3, 3), uniform(rng, -3, 3));
+    const double d = uniform(rng, 1e-5, 0.01), x0 = uniform(rng, -0.25, 0.25);
+    const double y0 = uniform(rng, -0.5, 0.5);
+    const auto mesh = strip(0.4, 2.0, 1 + trial % 3, Q, p);
+    const Body body = placed(b, Q * Vec3(x0, y0, 0.25 - d) + p, Q);
+    const SpringPart springs = facetSprings(body, mesh);
+    ASSERT_EQ(springs.vertices, 4);
+    EXPECT_NEAR(springs.weight, 4 * d * std::sqrt(d), 1e-12);
+    const Vec3 load = body.pose.position + springs.weightedPoint / springs.weight;
+    EXPECT_NEAR((load - (Q * Vec3(0, y0, -d) + p)).norm(), 0.0, 1e-11);
+    const ContactResult m = springContact(body, springs);
+    const ContactResult plane = planeSpringContact(body, PlaneWall{p, Q * Vec3::UnitZ()});
+    ASSERT_TRUE(m.colliding());
+    EXPECT_NEAR(m.overlap, plane.overlap, 1e-12);
+  }
+}
+
+TEST(TriangleWall, RimCrossingsDoNotDependOnTheTriangulation) {
+  // a box anywhere over and beyond the edges of a square mesh: the facet's springs (corners on
+  // the mesh and rim crossings) are the same for a mesh of 2, 8 or 18 triangles — the internal
+  // edges are not rims — and equal the triangles' own springs summed
+  std::mt19937_64 rng(19);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
+  int crossed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Quat Qm = randomRotation(rng);
+    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    const Vec3 c = pm + Qm * Vec3(uniform(rng, -3.5, 3.5), uniform(rng, -3.5, 3.5),
+                                  uniform(rng, -0.1, 0.4));
+    const Body body = placed(b, c, randomRotation(rng));
+    std::array<SpringPart, 3> byGrid;
+    for (int n = 1; n <= 3; ++n) {
+      const auto mesh = strip(6.0, 3.0, n, Qm, pm);
+      byGrid[n - 1] = facetSprings(body, mesh);
+      std::vector<SpringPart> parts;
+      for (const WallTriangle& t : mesh) parts.push_back(triangleSprings(body, rotationOf(body), t));
+      const SpringPart sum = mergeSprings(parts);
+      EXPECT_EQ(sum.vertices, byGrid[n - 1].vertices);
+      EXPECT_NEAR(sum.weight, byGrid[n - 1].weight, 1e-12);
+    }
+    for (int n = 1; n < 3; ++n) {
+      EXPECT_EQ(byGrid[n].vertices, byGrid[0].vertices);
+      EXPECT_NEAR(byGrid[n].weight, byGrid[0].weight, 1e-12);
+      EXPECT_NEAR((byGrid[n].weightedPoint - byGrid[0].weightedPoint).norm(), 0.0, 1e-11);
+    }
+    // crossings happened: more springs than the corners that lie over the mesh
+    const Mat3 R = rotationOf(body);
+    int over = 0;
+    for (const Vec3& v : b.vertices()) {
+      const Vec3 x = Qm.conjugate() * (c + R * v - pm);
+      over += x.z() < 0.0 && std::abs(x.x()) < 3.0 && std::abs(x.y()) < 3.0;
+    }
+    crossed += byGrid[0].vertices > over;
+  }
+  EXPECT_GT(crossed, 20);
+}
+
+TEST(TriangleWall, FaceOverhangingARimIsCarriedToTheRim) {
+  // an aligned box 1 x 0.6 x 0.3 whose face overhangs the rim x = 3 of the square mesh by 0.3:
+  // two corners on the mesh (x = 2.2) and two crossings at the rim (x = 3), all at depth d; the
+  // load centre is the middle of the footprint's part on the mesh, x = 2.6
+  std::mt19937_64 rng(23);
+  const shape::ConvexPolyhedron b = shape::box(1.0, 0.6, 0.3);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Quat Q = randomRotation(rng);
+    const Vec3 p(uniform(rng, -3, 3), uniform(rng, -3, 3), uniform(rng, -3, 3));
+    const double d = uniform(rng, 1e-5, 0.01), y0 = uniform(rng, -2, 2);
+    const auto mesh = strip(6.0, 3.0, 1 + trial % 3, Q, p);
+    const Body body = placed(b, Q * Vec3(2.7, y0, 0.15 - d) + p, Q);
+    const SpringPart springs = facetSprings(body, mesh);
+    ASSERT_EQ(springs.vertices, 4);
+    EXPECT_NEAR(springs.weight, 4 * d * std::sqrt(d), 1e-12);
+    const Vec3 load = body.pose.position + springs.weightedPoint / springs.weight;
+    EXPECT_NEAR((load - (Q * Vec3(2.6, y0, -d) + p)).norm(), 0.0, 1e-11);
   }
 }
 

@@ -72,7 +72,16 @@ void setSidePlanes(WallTriangle& t, const std::array<std::optional<Vec3>, 3>& ne
 bool inRegion(const WallTriangle& t, const Vec3& x);
 
 /// The corners of the particle below the triangle's plane (on the side away from the particle's
-/// centre) and in its region, as Hertz springs (walls.h): sums of d^{3/2} and d^{3/2} x.
+/// centre) and in its region, as Hertz springs (walls.h): sums of d^{3/2} and d^{3/2} x. And
+/// the rim crossings: where the mesh ends (a rim: a boundary edge, active, its side plane
+/// perpendicular to the triangle), each edge of the particle that crosses the rim's side plane
+/// below the plane is a spring there, of the edge's depth at the crossing. They are the corners
+/// of the part of the particle's footprint that lies on the mesh, so that a face resting across
+/// a strip narrower than itself (a bar of a filter plate, with the face's corners over the holes
+/// on either side) is carried, and a face overhanging a rim is carried to the rim. A corner that
+/// leaves over a rim hands its spring to the crossings of its edges: continuously when one of
+/// them crosses, with a step of one spring per further edge. (The mesh's own corners under a
+/// face are not springs: at the reflex corners of a hole they do not widen the support.)
 struct SpringPart {
   Vec3 normal = Vec3::UnitZ();  ///< the triangle's normal, oriented towards the particle
   Vec3 planePoint = Vec3::Zero();
@@ -96,13 +105,15 @@ struct FacetSprings {
   SpringPart sum;
   std::vector<double> depth;  ///< per corner, > 0 below the plane
   std::vector<int> open;      ///< the penetrating corners no triangle has taken yet
+  int penetrating = 0;        ///< corners below the plane
 };
 /// Starts `f` on the plane of triangle t (oriented towards the particle).
 void beginFacet(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
                 const WallTriangle& t);
 /// Whether t lies in f's plane: its normal within cos(angle) and its nodes within `distance`.
 bool onFacetPlane(const FacetSprings& f, const WallTriangle& t, double cosAngle, double distance);
-/// Adds the open corners that lie in t's region to f's springs; returns how many.
+/// Adds the open corners that lie in t's region, and t's rim crossings, to f's springs; returns
+/// how many springs.
 int addTriangle(FacetSprings& f, const Body& particle, const std::vector<Vec3>& arms,
                 const WallTriangle& t);
 
