@@ -158,6 +158,12 @@ EOF
       (cd "$d/cfd" && foamDictionary -entry iDEMCoeffs/area -set projected constant/couplingProperties > /dev/null)
     fi
   fi
+  plate_stl=none
+  if [[ "$RESUME" == 0 ]] && awk -v b="$(value BARS)" 'BEGIN {exit !(b > 0)}'; then
+    plate_stl="$d/dem/filter_plate.stl"
+    /usr/bin/python3 "$here/dem/filter_plate_stl.py" "$(value OPENING)" "$(value BARS)" 0.0255 "$plate_stl" \
+      || { echo "suffusion: could not write the filter plate's mesh $plate_stl" >&2; exit 2; }
+  fi
   if [[ "$RESUME" == 0 ]]; then
     # the DEM input that idem-run starts: this run's variables, then the scene
     {
@@ -175,6 +181,9 @@ EOF
       done
       # stage 3 restarts from stage 2's files (restart files carry the polyhedra's orientations
       # and the contact histories); SPLIT_POLY=0 runs the polyhedra's stages in one process
+      # the filters' plate as an STL mesh (BARS > 0; used when PLATEMESH is 1, dem/filter_plates.lmp),
+      # over the column (radius 25 mm) and inside the DEM domain (+-26 mm)
+      [[ "$plate_stl" == none ]] || echo "variable PLATESTL index $plate_stl"
       if [[ "$split" == 1 ]]; then echo "variable FROM index 3"; else echo "variable FROM index 1"; fi
       echo "variable TO index 3"
       echo "include $here/dem/in.suffusion"

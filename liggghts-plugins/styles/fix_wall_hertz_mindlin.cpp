@@ -127,7 +127,9 @@ FixWallHertzMindlin::FixWallHertzMindlin(LAMMPS* lmp, int narg, char** arg) : Fi
       if (!(bars_ >= 0.0)) fail("bars WIDTH must be >= 0 (0: no plate, the ideal filter)");
       if (bars_ > 0.0 && !strcmp(style, "fix wall/polyhedron"))
         fail("bars WIDTH > 0 (a filter plate with square holes) applies to spheres only, fix "
-             "wall/hertz/mindlin; a polyhedral wall's permeable plane is the ideal filter");
+             "wall/hertz/mindlin; a polyhedral wall's permeable plane is the ideal filter (for "
+             "polyhedra, give the plate as a mesh: fix wall/polyhedron mesh, "
+             "cases/suffusion/dem/filter_plate_stl.py)");
       barsGiven_ = true;
       iarg += 2;
     } else {

@@ -5,7 +5,12 @@
 # square holes, in.plate) on 1 and 2 ranks: a fine over a hole's middle passes, one over a bar is
 # stopped on the plate, one whose centre is in a hole but within a radius of the rim is pushed
 # by the rim towards the hole's middle and passes; a grain larger than the opening is stopped on
-# the plane. Bad input for bars gets its error; a polyhedral wall takes only bars 0.
+# the plane. The same plate as an STL mesh (cases/suffusion/dem/filter_plate_stl.py): its open
+# share; spheres on it where the plane's plate puts them (the 4 mm one rests on a hole's rims);
+# cubes of fix wall/polyhedron mesh on 1 and 2 ranks: one over a hole passes, one centred on a
+# crossing of bars (no corner over the bars) rests on them, one overhanging a rim tips into the
+# hole, a larger one rests on the bars. Bad input for bars gets its error; a polyhedral wall
+# takes only bars 0.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 exe="${LIGGGHTS_IDEM:-liggghts-idem}"
@@ -15,6 +20,16 @@ cd "$work"
 "$exe" -in "$here/in.plate" -log none > plate1 2>&1 || { tail plate1; echo "FAIL: in.plate did not run"; exit 1; }
 mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.plate" -log none > plate2 2>&1 \
   || { tail plate2; echo "FAIL: in.plate did not run on 2 ranks"; exit 1; }
+# the plate as an STL mesh (the suffusion case's generator): spheres under fix wall/hertz/mindlin
+# mesh (a second implementation of the plate) and cubes under fix wall/polyhedron mesh
+/usr/bin/python3 "$here/../../../cases/suffusion/dem/filter_plate_stl.py" 0.002 0.001 0.0185 plate.stl \
+  || { echo "FAIL: filter_plate_stl.py did not write the mesh"; exit 1; }
+"$exe" -in "$here/in.plate" -var MESH 1 -var PLATESTL plate.stl -log none > mesh1 2>&1 \
+  || { tail mesh1; echo "FAIL: in.plate with the mesh did not run"; exit 1; }
+"$exe" -in "$here/in.plate_poly" -var PLATESTL plate.stl -log none > poly1 2>&1 \
+  || { tail poly1; echo "FAIL: in.plate_poly did not run"; exit 1; }
+mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.plate_poly" -var PLATESTL plate.stl -log none > poly2 2>&1 \
+  || { tail poly2; echo "FAIL: in.plate_poly did not run on 2 ranks"; exit 1; }
 for c in 1 2 3 4 5; do "$exe" -in "$here/in.bad" -var CASE $c -log none > bad$c 2>&1; done
 /usr/bin/python3 - <<'PY'
 import sys
@@ -39,6 +54,32 @@ for ranks, f in ((1, "plate1"), (2, "plate2")):
     ]
 a, b = plate("plate1"), plate("plate2")
 checks.append((max(abs(p - q) for p, q in zip(a, b)) < 1e-9, "1 and 2 ranks give the same positions (to 1e-9 m)"))
+# the mesh: its solid area over [-18.5, 18.5] mm^2 (from bar edge to bar edge: 12 x 12 holes)
+tri = [tuple(map(float, l.split()[1:3])) for l in open("plate.stl") if l.split()[:1] == ["vertex"]]
+solid = sum(0.5 * abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0))
+            for (x0, y0), (x1, y1), (x2, y2) in zip(tri[0::3], tri[1::3], tri[2::3]))
+open_share = 1.0 - solid / 0.037 ** 2
+checks.append((abs(open_share - (24.0 / 37.0) ** 2) < 1e-9,
+               f"the STL plate's open share {open_share:.6f} = (12 x 2 mm / 37 mm)^2 = {(24 / 37) ** 2:.6f}"))
+# spheres on the mesh: the analytic plate's positions; the 4 mm sphere over a hole rests on its
+# four rims, its centre sqrt(r^2 - (a/2)^2) = sqrt(3) mm above the plate (less the overlaps)
+m = plate("mesh1")
+checks.append((max(abs(p - q) for p, q in zip(m[:5], a[:5])) < 1e-9,
+               "spheres 1-3 on the STL plate (fix wall/hertz/mindlin mesh) where the plane's plate puts them (to 1e-9 m)"))
+checks.append((abs(m[5] - 3 ** 0.5 * 1e-3) < 1e-5, f"4 mm sphere on the STL plate rests on the rims: z = {m[5]:.6f} m (sqrt(3) mm)"))
+# cubes on the mesh (fix wall/polyhedron mesh), 1 and 2 ranks
+for ranks, f in ((1, "poly1"), (2, "poly2")):
+    z1, z2, z3, x3, x2, y2, z4 = plate(f)
+    checks += [
+        (z1 < -0.02, f"{ranks} rank(s): 1.4 mm cube over a hole's middle passed: z = {z1:.4f} m"),
+        (abs(z2 - 0.0007) < 1e-5 and abs(x2 + 0.009) < 1e-6 and abs(y2) < 1e-6,
+         f"{ranks} rank(s): 1.4 mm cube on a crossing of bars, its corners over the holes, rests on the bars: z = {z2:.6f} m (half side 0.0007 m), x, y = {x2:.6f}, {y2:.6f}"),
+        (z3 < -0.02 and x3 > 0.0068 + 1e-4,
+         f"{ranks} rank(s): 1.4 mm cube 0.3 mm inside a hole from its rim tipped into it and passed: z = {z3:.4f}, x 0.0068 -> {x3:.5f} m"),
+        (abs(z4 - 0.0012) < 1e-5, f"{ranks} rank(s): 2.4 mm cube over a hole rests on the bars: z = {z4:.6f} m (half side 0.0012 m)"),
+    ]
+a, b = plate("poly1"), plate("poly2")
+checks.append((max(abs(p - q) for p, q in zip(a, b)) < 1e-9, f"cubes: 1 and 2 ranks give the same positions (to 1e-9 m; largest difference {max(abs(p - q) for p, q in zip(a, b)):.1e} m)"))
 expected = {1: "give permeable OPENING or permeable sealed too", 2: "bars WIDTH must be >= 0",
             3: "bars applies to planes only", 4: "applies to spheres only, fix wall/hertz/mindlin"}
 for c, text in expected.items():
