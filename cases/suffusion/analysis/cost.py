@@ -21,7 +21,9 @@ bound; the fines at this run's own rate per fine-step), the fluid per CFD step a
 fines present, fitted over this run (cfd_fit). A run without fines (e.g. SCALE=paper with TEND
 0.02, which ends in the sealed phase) takes the fines' rates and count from --fines-from. It
 assumes costs linear in the particles (linear-cost neighbour search); the bias of each term is
-in cost.md. Writes OUTDIR/analysis/cost.csv and cost.md."""
+in cost.md. A resumed stage 3 (run.sh RESUME=1) left the logs of its last piece only: its
+costs are that piece's, from its checkpoint on, and it gets no paper-scale estimate (no sealed
+phase in it). Writes OUTDIR/analysis/cost.csv and cost.md."""
 import argparse, bisect, csv, glob, math, os, re, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -88,8 +90,14 @@ def shape_cost(d):
         m = re.match(r"variable DT3 equal (\S+)", l)
         if m:
             dt3 = float(m.group(1))
+    # a resumed stage 3 (RESUME=1): its logs and timings hold the last piece only, from its
+    # checkpoint on; the costs below are that piece's, over its own part of the series
+    resumed = os.path.exists(os.path.join(d, "idem-run.before-resume.txt"))
+    t_from = float(ts[-1]["t"]) - s3["steps"] * dt3 if resumed else 0.0
     ps3 = 0.0
     for a, b in zip(ts, ts[1:]):
+        if float(a["t"]) < t_from - 1e-9:
+            continue
         n = 0.5 * (int(a["present"]) + int(a["coarse"]) + int(b["present"]) + int(b["coarse"]))
         ps3 += n * (float(b["t"]) - float(a["t"])) / dt3
     ncoarse = int(ts[-1]["coarse"])
@@ -116,7 +124,8 @@ def shape_cost(d):
                 ncoarse=ncoarse, nfines=nfine_end, cfd_cpu=ex[-1] if ex else math.nan, cfd_procs=cfd_procs,
                 cfd_clock=cl[-1] if cl else math.nan, cfd_steps=cfd_steps, cells=cells,
                 exchange_s=(ec * cfd_steps) if ec is not None else math.nan,
-                cfd_series=cfd_series, series=ts, frozen=frozen, tseal=tseal, finefrac=finefrac)
+                cfd_series=cfd_series, series=ts, frozen=frozen, tseal=tseal, finefrac=finefrac,
+                resumed=resumed, t_from=t_from)
 
 
 def run_costs(blocks):
@@ -132,6 +141,8 @@ def run_costs(blocks):
 def dem3_rate(c):
     """Stage 3's DEM work per particle-step: fix couple/foam's CPU time where the log has it,
     else the loop time less the fluid's CPU time (wall clock: inflated on a shared machine)."""
+    if not c["ps3"] > 0:   # a resume from the last checkpoint: no steps left
+        return math.nan
     costs = run_costs(c["s3"]["blocks"])
     if costs:
         return costs[1] / c["ps3"]
@@ -143,6 +154,8 @@ def dem12_rate(c):
 
 
 def cfd_rate(c):
+    if not c["cells"] * c["cfd_steps"] > 0:
+        return math.nan
     return c["cfd_procs"] * c["cfd_cpu"] / (c["cells"] * c["cfd_steps"])
 
 
@@ -263,6 +276,8 @@ def main():
         rows.append([name] + [f(C[s]) for s in shapes])
     line("coarse grains / fines at the end", lambda c: "%d / %d" % (c["ncoarse"], c["nfines"]))
     line("wall time stage 1 / 2 / 3 [s]", lambda c: "%.0f / %.0f / %.0f" % tuple(c["walls"]))
+    line("stage 3 in these logs", lambda c: "resumed: the last piece, from t = %.2f s" % c["t_from"]
+         if c["resumed"] else "the whole stage")
     line("DEM steps stage 1+2 / stage 3", lambda c: "%d / %d" % (c["s1"]["steps"] + c["s2"]["steps"], c["s3"]["steps"]))
     line("DEM ranks (stage 3), CFD ranks", lambda c: "%d, %d" % (c["s3"]["procs"], c["cfd_procs"]))
     line("CFD steps, cells", lambda c: "%d, %d" % (c["cfd_steps"], c["cells"]))
@@ -303,8 +318,13 @@ def main():
            "One core each, cost linear in the number of particles.", "",
            "| | " + " | ".join(shapes) + " |", "|---|" + "---|" * len(shapes)]
     est = {}
+    nan = dict(nf=math.nan, dem3=math.nan, dem12=math.nan, cfd=math.nan, c3f=math.nan,
+               alpha=math.nan, beta=math.nan, csk=math.nan, csk_from="not estimated")
     for s in shapes:
         c = C[s]
+        if c["resumed"]:   # no sealed phase in the last piece, the earlier pieces' logs are gone
+            est[s] = nan
+            continue
         nf = paper_fines(FINES_FROM.get(s, c))   # --fines-from: the other run's fines
         # mean fines present: 0 until 1 s, growing to nf at 7 s, nf to 12 s
         t0, t1 = PAPER["t_in"]
@@ -337,6 +357,13 @@ def main():
                     ("total [core-hours]", lambda e: "%.0f" % ((e["dem12"] + e["dem3"] + e["cfd"]) / 3600))):
         md.append("| %s | %s |" % (name, " | ".join(f(est[s]) for s in shapes)))
         rows.append(["paper estimate: " + name] + [f(est[s]) for s in shapes])
+    resumed = [s for s in shapes if C[s]["resumed"]]
+    if resumed:
+        md += ["", "**Not estimated for %s**: a resumed stage 3's logs hold its last piece only (from t = %s s),"
+               % (", ".join(resumed), ", ".join("%.2f" % C[s]["t_from"] for s in resumed)),
+               "without the sealed phase that gives the skeleton's rate, so the paper-scale estimate needs",
+               "a run in one piece. The measured costs above are that piece's (its particle-steps over",
+               "its own part of the time series)."]
     md += ["", "Wall time on P DEM ranks: total / (P x parallel efficiency); the efficiency on 2 ranks",
            "is measured by running this scene with NP=2 (tests/integration/suffusion_mini does for spheres)."]
     parallel = [s for s in shapes if C[s]["s3"]["procs"] > 1 or C[s]["cfd_procs"] > 1]
@@ -352,9 +379,14 @@ def main():
     open(os.path.join(out, "analysis", "cost.md"), "w").write("\n".join(md) + "\n")
     if not a.quiet:
         print("\n".join(md))
-    print("suffusion: the paper scale would take about %s on one core, estimated from this run (%s)"
-          % (", ".join("%s %.0f core-hours" % (s, (est[s]["dem12"] + est[s]["dem3"] + est[s]["cfd"]) / 3600) for s in shapes),
-             os.path.join(out, "analysis", "cost.md")))
+    whole = [s for s in shapes if not C[s]["resumed"]]
+    if whole:
+        print("suffusion: the paper scale would take about %s on one core, estimated from this run (%s)"
+              % (", ".join("%s %.0f core-hours" % (s, (est[s]["dem12"] + est[s]["dem3"] + est[s]["cfd"]) / 3600)
+                           for s in whole), os.path.join(out, "analysis", "cost.md")))
+    if resumed:
+        print("suffusion: no paper-scale estimate for %s: resumed, the logs hold the last piece only (%s)"
+              % (", ".join(resumed), os.path.join(out, "analysis", "cost.md")))
 
 
 if __name__ == "__main__":
