@@ -187,6 +187,17 @@ std::vector<WallTriangle> strip(double w, double a, int n, const Quat& Q, const 
   return flatRectangle(0.5 * w, a, n, Q, p, true);
 }
 
+/// A face pressed a depth d into `mesh`, carried by four springs at that depth (corners on the
+/// mesh and rim crossings) whose load centre is `load`.
+void expectFourSpringsAt(const Body& body, const std::vector<WallTriangle>& mesh, double d,
+                         const Vec3& load) {
+  const SpringPart springs = facetSprings(body, mesh);
+  ASSERT_EQ(springs.vertices, 4);
+  EXPECT_NEAR(springs.weight, 4 * d * std::sqrt(d), 1e-12);
+  EXPECT_NEAR((body.pose.position + springs.weightedPoint / springs.weight - load).norm(), 0.0,
+              1e-11);
+}
+
 TEST(TriangleWall, FaceAcrossANarrowStripIsCarriedAtTheStrip) {
   // an aligned box (1 x 1 x 0.5) pressed a depth d into a strip 0.4 wide, centred at x0 across
   // it: no corner is over the strip, and the springs are the four crossings of the box's bottom
@@ -201,12 +212,8 @@ TEST(TriangleWall, FaceAcrossANarrowStripIsCarriedAtTheStrip) {
     const double y0 = uniform(rng, -0.5, 0.5);
     const auto mesh = strip(0.4, 2.0, 1 + trial % 3, Q, p);
     const Body body = placed(b, Q * Vec3(x0, y0, 0.25 - d) + p, Q);
-    const SpringPart springs = facetSprings(body, mesh);
-    ASSERT_EQ(springs.vertices, 4);
-    EXPECT_NEAR(springs.weight, 4 * d * std::sqrt(d), 1e-12);
-    const Vec3 load = body.pose.position + springs.weightedPoint / springs.weight;
-    EXPECT_NEAR((load - (Q * Vec3(0, y0, -d) + p)).norm(), 0.0, 1e-11);
-    const ContactResult m = springContact(body, springs);
+    expectFourSpringsAt(body, mesh, d, Q * Vec3(0, y0, -d) + p);
+    const ContactResult m = springContact(body, facetSprings(body, mesh));
     const ContactResult plane = planeSpringContact(body, PlaneWall{p, Q * Vec3::UnitZ()});
     ASSERT_TRUE(m.colliding());
     EXPECT_NEAR(m.overlap, plane.overlap, 1e-12);
@@ -265,11 +272,7 @@ TEST(TriangleWall, FaceOverhangingARimIsCarriedToTheRim) {
     const double d = uniform(rng, 1e-5, 0.01), y0 = uniform(rng, -2, 2);
     const auto mesh = strip(6.0, 3.0, 1 + trial % 3, Q, p);
     const Body body = placed(b, Q * Vec3(2.7, y0, 0.15 - d) + p, Q);
-    const SpringPart springs = facetSprings(body, mesh);
-    ASSERT_EQ(springs.vertices, 4);
-    EXPECT_NEAR(springs.weight, 4 * d * std::sqrt(d), 1e-12);
-    const Vec3 load = body.pose.position + springs.weightedPoint / springs.weight;
-    EXPECT_NEAR((load - (Q * Vec3(2.6, y0, -d) + p)).norm(), 0.0, 1e-11);
+    expectFourSpringsAt(body, mesh, d, Q * Vec3(2.6, y0, -d) + p);
   }
 }
 
