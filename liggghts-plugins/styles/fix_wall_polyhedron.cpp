@@ -115,7 +115,7 @@ void FixWallPolyhedron::meshContacts(int i, std::vector<MeshContact>& out) {
   np::cornerArms(body, R, arms_);
   for (int k = mesh().firstCandidate(i); k < mesh().lastCandidate(i); ++k) {
     const np::WallTriangle& t = mesh().triangle(mesh().candidate(k));
-    if (np::reachesActiveFeature(body, t)) {
+    if (np::reachesActiveFeature(body, t) && np::featureContactPossible(body, arms_, t)) {
       if (const auto feature = np::triangleFeatureContact(body, R, t, tolerances)) {
         if (feature->colliding()) add(*feature, k, nullptr);
         continue;

@@ -6,9 +6,10 @@
 #   bash validation/mesh-walls/plate_energy/run.sh [LIGGGHTS_IDEM]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+setup_only=0; [[ "${1:-}" == --setup-only ]] && { setup_only=1; shift; }  # cost.sh: the inputs only
 exe="${1:-${LIGGGHTS_IDEM:-liggghts-idem}}"
 res="$here/results"; mkdir -p "$res"
-work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+if [[ -n "${IDEM_PLATE_WORK:-}" ]]; then work="$IDEM_PLATE_WORK"; else work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT; fi
 stl="$here/../../../cases/suffusion/dem/filter_plate_stl.py"
 /usr/bin/python3 "$stl" 0.002 0.001 0.0195 "$work/plate.stl"
 # the flat sheet: the same square, no holes (a plate whose holes are closed: opening -> 0)
@@ -36,6 +37,7 @@ with open(sys.argv[1], "w") as f:
             y = -0.014 + 0.004 * j + random.uniform(-0.001, 0.001)
             f.write(f"create_atoms 1 single {x:.6f} {y:.6f} 0.0028 units box\n")
 PY
+[[ "$setup_only" == 0 ]] || exit 0
 for w in 1 2 3; do
   "$exe" -in "$here/in.energy" -log none -var WALL $w -var PLATESTL "$work/plate.stl" \
     -var FLATSTL "$work/flat.stl" -var GRAINS "$work/grains.lmp" -var DT 2e-7 -var STEPS 250000 \

@@ -327,6 +327,54 @@ bool reachesActiveFeature(const Body& particle, const WallTriangle& t) {
   return false;
 }
 
+bool featureContactPossible(const Body& particle, const std::vector<Vec3>& arms,
+                            const WallTriangle& t) {
+  const Vec3& c = particle.pose.position;
+  const Vec3 n = normalTowards(t, c);
+  const double centreHeight = n.dot(c - t.node[0]);
+  // the penetrating part's outline: its corners below the plane and its edges' crossings of it
+  thread_local std::vector<Vec3> outline;
+  outline.clear();
+  double depth = 0.0;
+  for (const Vec3& arm : arms) {
+    const double d = -(centreHeight + n.dot(arm));
+    if (d > 0.0) outline.push_back(c + arm), depth = std::max(depth, d);
+  }
+  if (outline.empty()) return false;  // nothing below the plane: no contact at all
+  for (const shape::Edge& e : particle.shape->edges()) {
+    const double ha = centreHeight + n.dot(arms[e[0]]), hb = centreHeight + n.dot(arms[e[1]]);
+    if ((ha > 0.0) == (hb > 0.0)) continue;
+    outline.push_back(c + arms[e[0]] + ha / (ha - hb) * (arms[e[1]] - arms[e[0]]));
+  }
+  // the particle meets the plane within that outline: outside one edge's line, it misses t
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& inward = t.edgeInward[k];
+    if (std::all_of(outline.begin(), outline.end(),
+                    [&](const Vec3& x) { return inward.dot(x - t.node[k]) < 0.0; }))
+      return false;
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (t.edgeActive[k]) {
+      const Vec3 inward = t.edgeInward[k].normalized();
+      for (const Vec3& x : outline)
+        if (!(inward.dot(x - t.node[k]) > depth)) return true;
+    }
+    if (t.cornerActive[k]) {
+      // the outline's hull lies beyond the line through its nearest point across the direction
+      // from the corner to its mean: a lower bound of the hull's distance from the corner
+      Vec3 mean = Vec3::Zero();
+      for (const Vec3& x : outline) mean += x;
+      Vec3 w = mean / static_cast<double>(outline.size()) - t.node[k];
+      w -= n.dot(w) * n;
+      if (!(w.norm() > 0.0)) return true;
+      w.normalize();
+      for (const Vec3& x : outline)
+        if (!(w.dot(x - t.node[k]) > depth)) return true;
+    }
+  }
+  return false;
+}
+
 std::optional<ContactResult> triangleFeatureContact(const Body& particle, const Mat3& R,
                                                     const WallTriangle& t,
                                                     const Tolerances& tolerances) {

@@ -276,6 +276,39 @@ TEST(TriangleWall, FaceOverhangingARimIsCarriedToTheRim) {
   }
 }
 
+TEST(TriangleWall, FeatureContactImpossibleMeansTheFacePart) {
+  // wherever featureContactPossible says no, the separating-axis test gives no edge or corner
+  // contact (the face part applies): random grains over and beyond the rims of a strip whose
+  // boundary edges and corners are active, their centres up to 0.3 above its plane (0.3: the
+  // grains' bounding radius)
+  std::mt19937_64 rng(29);
+  const shape::ConvexPolyhedron b = shape::randomSpheroidPolyhedron(25, 1.0, 11).scaledToEquivalentDiameter(0.5);
+  int skipped = 0, features = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Quat Qm = randomRotation(rng);
+    const Vec3 pm(uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5));
+    auto mesh = strip(1.0, 1.0, 1 + trial % 2, Qm, pm);
+    for (WallTriangle& t : mesh)
+      for (int k = 0; k < 3; ++k) t.cornerActive[k] = t.edgeActive[k] || t.edgeActive[(k + 2) % 3];
+    const Vec3 c = pm + Qm * Vec3(uniform(rng, -1.0, 1.0), uniform(rng, -1.2, 1.2),
+                                  uniform(rng, 0.05, 0.3));
+    const Body body = placed(b, c, randomRotation(rng));
+    const Mat3 R = rotationOf(body);
+    std::vector<Vec3> arms;
+    cornerArms(body, R, arms);
+    for (const WallTriangle& t : mesh) {
+      const auto feature = triangleFeatureContact(body, R, t);
+      const bool contact = feature && feature->colliding();
+      features += contact;
+      if (featureContactPossible(body, arms, t)) continue;
+      ++skipped;
+      ASSERT_FALSE(contact) << "trial " << trial << ": an edge or corner contact the test ruled out";
+    }
+  }
+  EXPECT_GT(skipped, 500);   // the test does rule out
+  EXPECT_GT(features, 100);  // and there were edge and corner contacts to miss
+}
+
 TEST(TriangleWall, BisectorRegionsPartitionSpaceAtACrease) {
   // two triangles sharing edge a-b, folded by +-40 deg (valley and ridge): every point near
   // the shared edge lies in exactly one of the two regions

@@ -141,6 +141,19 @@ std::optional<ContactResult> triangleFeatureContact(const Body& particle, const 
 /// (cheap test before triangleFeatureContact).
 bool reachesActiveFeature(const Body& particle, const WallTriangle& t);
 
+/// Whether triangleFeatureContact can give an edge or corner contact: false when the particle's
+/// penetrating part (below t's plane; none: false) projects outside one of t's edges (the
+/// particle meets the plane within that projection: it misses t), or farther than its depth d
+/// from every active edge and corner of t, on the triangle's side of each active edge.
+/// Then a translation shorter than d cannot carry the particle off the triangle through an
+/// active feature (the particle's sections between its lowest point and the plane lie within
+/// that projection), so the least translation is the normal's or leaves through an inactive
+/// feature: the face part applies. A cheap test (corners and edges of the particle once) before
+/// the separating-axis test for a grain that rests on a mesh near its rims; `arms` as
+/// cornerArms.
+bool featureContactPossible(const Body& particle, const std::vector<Vec3>& arms,
+                            const WallTriangle& t);
+
 /// Distance from x to the triangle (to its closest point).
 double distanceToTriangle(const WallTriangle& t, const Vec3& x);
 
