@@ -58,7 +58,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../
 import foamfields  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from suffusion_io import read_dump, read_timeseries, read_vars, shape_dir, shape_info, stage_walls  # noqa: E402
+from suffusion_io import (equivalent_diameter, read_dump, read_timeseries, read_vars, shape_dir,  # noqa: E402
+                          shape_info, stage_walls)
 import force_network  # noqa: E402
 import pore_sections  # noqa: E402
 
@@ -109,14 +110,6 @@ def paper_zone_percent(pv, zone):
 def shape_label(name, kind, ar):
     """Legend text: the folder name, with the aspect ratio where the name does not carry it."""
     return name if kind == "sphere" or name.startswith("poly_ar") else "%s (AR %g)" % (name, ar)
-
-
-def equivalent_diameter(d):
-    if "f_shapes[2]" in d:
-        return d["f_shapes[2]"]
-    if "diameter" in d:
-        return d["diameter"]
-    return 2.0 * d["radius"]
 
 
 def clogging_zone_permeability(cfd, z_low, z_high, seepage, mu, rho):

@@ -125,3 +125,13 @@ def shape_info(outdir, name):
         return kind, None
     ar = v.get("AR", name[len("poly_ar"):] if name.startswith("poly_ar") else "1.0")
     return kind, float(ar)
+
+
+def equivalent_diameter(d):
+    """The grains' equivalent-volume diameters from a dump (read_dump): the polyhedra's
+    fix polyhedron/shapes column 2, else the spheres' diameter (or twice the radius)."""
+    if "f_shapes[2]" in d:
+        return d["f_shapes[2]"]
+    if "diameter" in d:
+        return d["diameter"]
+    return 2.0 * d["radius"]

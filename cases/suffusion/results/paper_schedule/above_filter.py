@@ -15,7 +15,7 @@ import argparse, glob, os, re, sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
-from suffusion_io import read_dump, read_vars  # noqa: E402
+from suffusion_io import equivalent_diameter, read_dump, read_vars  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("results")
@@ -35,7 +35,7 @@ z0, s0, dt = v["zPlate"], int(v["S0"]), v["DT3"]
 steps = sorted(s for s in (int(re.search(r"_(\d+)\.dump$", f).group(1)) for f in glob.glob(at("particles_*.dump")))
                if s >= s0)
 last = read_dump(at(f"particles_{steps[-1]}.dump"))  # every fines size is present in it
-diameters = sorted(set(np.round(last["diameter"][last["type"] == 2] * 1e3, 3)))
+diameters = sorted(set(np.round(equivalent_diameter(last)[last["type"] == 2] * 1e3, 3)))
 with open(a.out, "w") as out:
     out.write(f"# above_filter.py {a.results} (zPlate {z0} m, S0 {s0}, DT3 {dt} s, in transit: vz < -{a.useep / 2} m/s)\n")
     out.write("t,above_top_filter,in_transit,held,held_below_1mm,held_1_to_3mm,held_above_3mm,held_highest_mm,"
@@ -48,7 +48,7 @@ with open(a.out, "w") as out:
         h = (p["z"][held] - z0) * 1e3
         out.write(f"{(step - s0) * dt:.3f},{above.sum()},{transit.sum()},{held.sum()},{(h < 1).sum()},"
                   f"{((h >= 1) & (h < 3)).sum()},{(h >= 3).sum()},{h.max() if h.size else 0:.2f}")
-        d = np.round(p["diameter"] * 1e3, 3)
+        d = np.round(equivalent_diameter(p) * 1e3, 3)
         for dk in diameters:
             present = (p["type"] == 2) & (d == dk)
             out.write(f",{held[present].sum() / present.sum() if present.sum() else 0:.4f}")
