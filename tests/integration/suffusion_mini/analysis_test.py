@@ -41,13 +41,8 @@ sys.path.insert(0, os.path.join(HERE, "../../../cases/suffusion/analysis"))
 import force_network as fnw  # noqa: E402
 import pore_sections as ps  # noqa: E402
 
-ok = True
-
-
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print("%-4s %s" % ("ok" if good else "FAIL", text))
+sys.path.insert(0, os.path.join(HERE, "../coupled_lib"))
+from checklist import check, finish  # noqa: E402
 
 
 rng = np.random.default_rng(20261213)
@@ -224,4 +219,4 @@ check(p.returncode == 2 and "LAST_STAGE must be 2" in p.stderr and "(got '2-3')"
       and not os.path.exists(os.path.join(tmp, "bad", "run_info.txt")),
       "run.sh LAST_STAGE=2-3: exit %d, %r (want 2 and the accepted values, nothing run)" % (p.returncode, p.stderr.strip()))
 
-sys.exit(0 if ok else 1)
+finish("suffusion_analysis")

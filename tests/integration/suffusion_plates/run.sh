@@ -22,12 +22,9 @@ run "$SCRATCH/mesh" BARS 0.001 PLATEMESH 1 > "$SCRATCH/mesh.txt" 2>&1 || { tail 
 import sys, os
 scratch, case = sys.argv[1:3]
 sys.path.insert(0, os.path.join(case, "analysis"))
+sys.path.insert(0, os.path.join(case, "../../tests/integration/coupled_lib"))
 from suffusion_io import read_timeseries
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print("%-4s %s" % ("ok" if good else "FAIL", text))
+from checklist import check, finish
 log = lambda run: open(os.path.join(scratch, run, "sphere/dem/log.liggghts"), errors="replace").read()
 plates = [l for l in log("mesh").splitlines() if l.startswith("FILTER PLATES")]
 check(len(plates) == 1 and " at z = 0 and " in plates[0], "mesh run: %s" % (plates[0] if plates else "no FILTER PLATES line"))
@@ -49,6 +46,5 @@ check(end["mesh"]["inserted"] == n, "both runs inserted %d fines" % n)
 for k in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
     check(abs(end["plane"][k] - end["mesh"][k]) <= 0.01 * n, "%s: plane's plate %d, mesh plate %d (within 1 %% of %d)" % (k, end["plane"][k], end["mesh"][k], n))
 check(end["mesh"]["above_top_filter"] >= 0.1 * n, "the plates hold fines: %d of %d above the top filter" % (end["mesh"]["above_top_filter"], n))
-print("suffusion_plates: %s" % ("passed" if ok else "FAILED"))
-sys.exit(0 if ok else 1)
+finish("suffusion_plates")
 PYEOF

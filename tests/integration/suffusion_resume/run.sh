@@ -24,12 +24,9 @@ RESUME=1 run > "$SCRATCH/run2.txt" 2>&1 || { tail -40 "$SCRATCH/run2.txt"; echo 
 import sys, os, re
 scratch, out, case = sys.argv[1:4]
 sys.path.insert(0, os.path.join(case, "analysis"))
+sys.path.insert(0, os.path.join(case, "../../tests/integration/coupled_lib"))
 from suffusion_io import read_timeseries
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print("%-4s %s" % ("ok" if good else "FAIL", text))
+from checklist import check, finish
 default = {w[1]: w[3] for w in (l.split() for l in open(os.path.join(case, "dem/in.suffusion")))
            if len(w) >= 4 and w[0] == "variable" and w[2] == "index"}
 TEND, DT3 = float(default["TEND"]), float(default["DT3"])
@@ -50,6 +47,5 @@ r1, r2 = rate(open(os.path.join(scratch, "cost1.md")).read()), rate(cost)
 check(0.5 < r2 / r1 < 2.0, "cost.md: DEM rate of the piece %.3g core-s per particle-step, the unbroken run's %.3g" % (r2, r1))
 check("Not estimated for sphere" in cost and "total [core-hours] | nan" in cost,
       "cost.md: no paper-scale estimate for the resumed run")
-print("suffusion_resume: %s" % ("passed" if ok else "FAILED"))
-sys.exit(0 if ok else 1)
+finish("suffusion_resume")
 PYEOF
