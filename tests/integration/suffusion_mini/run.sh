@@ -48,7 +48,7 @@ echo "mini suffusion scene took $(( $(date +%s) - start )) s"
 # scene_checks OUTDIR REFERENCE SHAPE...: checks 1-6 on each shape's run in OUTDIR, and check 7
 # when REFERENCE is yes (the 1+1 run; the 2+2 run is another packing, compared in 8)
 scene_checks() {
-"$PY" - "$1" "$SRC/cases/suffusion/dem/in.suffusion" "$2" "${@:3}" <<'PYEOF'
+PYTHONPATH="$SRC/tests/integration/coupled_lib" "$PY" - "$1" "$SRC/cases/suffusion/dem/in.suffusion" "$2" "${@:3}" <<'PYEOF'
 import sys, os, csv, math
 import numpy as np
 out, script, reference, shapes = sys.argv[1], sys.argv[2], sys.argv[3] == "yes", sys.argv[4:]
@@ -61,11 +61,8 @@ for line in open(script):
         default[w[1]] = w[3]
 TSEAL, NCOARSE = float(default["TSEAL"]), int(default["NCOARSE"])
 F_TARGET = 1e5 * math.pi * 0.025**2
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print("%-4s %s" % ("ok" if good else "FAIL", text))
+import checklist
+from checklist import check
 def read_vars(p):
     return {w[1]: float(w[3]) for w in (l.split() for l in open(p)) if len(w) >= 4 and w[0] == "variable"}
 for s in shapes:
@@ -187,7 +184,7 @@ if reference and "sphere" in shapes:
                below_bottom_filter_share=float(last["below_bottom_filter"]) / ins)
     for q, (want, tol) in ref.items():
         check(abs(got[q] - want) <= tol, "sphere reference: %s %.6g vs stored %.6g (tol %g)" % (q, got[q], want, tol))
-sys.exit(0 if ok else 1)
+sys.exit(0 if checklist.passed else 1)
 PYEOF
 }
 scene_checks "$out" yes $shapes
@@ -211,17 +208,14 @@ if [[ "${SUFFUSION_TEST_RANKS:-2}" == 2 ]]; then
   grep SUMMARY "$SCRATCH/run2.txt"
   echo "2 + 2 ranks took $(( $(date +%s) - start )) s"
   scene_checks "$out.np2" no sphere | sed 's/^\(ok  \|FAIL\) /&2+2 ranks: /'
-  "$PY" - "$out/sphere/results" "$out.np2/sphere/results" "$SRC/cases/suffusion/analysis" <<'PYEOF'
+  PYTHONPATH="$SRC/tests/integration/coupled_lib" "$PY" - "$out/sphere/results" "$out.np2/sphere/results" "$SRC/cases/suffusion/analysis" <<'PYEOF'
 import sys, csv, math
 sys.path.insert(0, sys.argv[3])
 from suffusion_io import skeleton_summary
 def rows(res):
     return [r for r in csv.DictReader(l for l in open(res + "/fines_timeseries.csv") if not l.startswith("#"))]
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print("%-4s %s" % ("ok" if good else "FAIL", text))
+import checklist
+from checklist import check
 sa, sb = skeleton_summary(sys.argv[1]), skeleton_summary(sys.argv[2])
 for q, sd in (("porosity", 0.0019), ("height_m", 9.7e-5), ("coordination_number", 0.073)):
     tol = 4 * math.sqrt(2) * sd
@@ -231,7 +225,7 @@ ins = int(a[-1]["inserted"])
 for zone in ("above_top_filter", "inside_skeleton", "below_bottom_filter"):
     za, zb = int(a[-1][zone]), int(b[-1][zone])
     check(abs(za - zb) <= 0.03 * ins, "2+2 ranks: %s %d vs %d on 1+1 (tol %.0f = 3 %% of %d)" % (zone, zb, za, 0.03 * ins, ins))
-sys.exit(0 if ok else 1)
+sys.exit(0 if checklist.passed else 1)
 PYEOF
 fi
 echo "PASS: mini suffusion scene (conservation, porosity, servo load, filters, force network, pore sections, 1+1 vs 2+2 ranks)"
