@@ -333,16 +333,18 @@ bool featureContactPossible(const Body& particle, const std::vector<Vec3>& arms,
   const Vec3 n = normalTowards(t, c);
   const double centreHeight = n.dot(c - t.node[0]);
   // the penetrating part's outline: its corners below the plane and its edges' crossings of it
+  thread_local std::vector<double> height;  // of each corner above the plane
   thread_local std::vector<Vec3> outline;
+  height.resize(arms.size());
   outline.clear();
   double depth = 0.0;
-  for (const Vec3& arm : arms) {
-    const double d = -(centreHeight + n.dot(arm));
-    if (d > 0.0) outline.push_back(c + arm), depth = std::max(depth, d);
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    height[k] = centreHeight + n.dot(arms[k]);
+    if (height[k] < 0.0) outline.push_back(c + arms[k]), depth = std::max(depth, -height[k]);
   }
   if (outline.empty()) return false;  // nothing below the plane: no contact at all
   for (const shape::Edge& e : particle.shape->edges()) {
-    const double ha = centreHeight + n.dot(arms[e[0]]), hb = centreHeight + n.dot(arms[e[1]]);
+    const double ha = height[e[0]], hb = height[e[1]];
     if ((ha > 0.0) == (hb > 0.0)) continue;
     outline.push_back(c + arms[e[0]] + ha / (ha - hb) * (arms[e[1]] - arms[e[0]]));
   }
@@ -353,6 +355,9 @@ bool featureContactPossible(const Body& particle, const std::vector<Vec3>& arms,
                     [&](const Vec3& x) { return inward.dot(x - t.node[k]) < 0.0; }))
       return false;
   }
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& x : outline) mean += x;
+  mean /= static_cast<double>(outline.size());
   for (int k = 0; k < 3; ++k) {
     if (t.edgeActive[k]) {
       const Vec3 inward = t.edgeInward[k].normalized();
@@ -362,9 +367,7 @@ bool featureContactPossible(const Body& particle, const std::vector<Vec3>& arms,
     if (t.cornerActive[k]) {
       // the outline's hull lies beyond the line through its nearest point across the direction
       // from the corner to its mean: a lower bound of the hull's distance from the corner
-      Vec3 mean = Vec3::Zero();
-      for (const Vec3& x : outline) mean += x;
-      Vec3 w = mean / static_cast<double>(outline.size()) - t.node[k];
+      Vec3 w = mean - t.node[k];
       w -= n.dot(w) * n;
       if (!(w.norm() > 0.0)) return true;
       w.normalize();
