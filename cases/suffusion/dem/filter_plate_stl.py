@@ -13,6 +13,8 @@ wall/polyhedron mesh ...` is the plate for polyhedra, and under `fix wall/hertz/
 a second implementation of the spheres' plate.
 
     filter_plate_stl.py OPENING BARS HALF OUT.stl    (lengths in m)
+
+As a module: plate_triangles, write_stl (any (x, y) triangles of the plane z = 0), stl_area.
 """
 import math
 import sys
@@ -54,6 +56,13 @@ def write_stl(tris, path, name="filter_plate"):
                 f.write(f"      vertex {x:.12g} {y:.12g} 0\n")
             f.write("    endloop\n  endfacet\n")
         f.write(f"endsolid {name}\n")
+
+
+def stl_area(path):
+    """The area of an ASCII STL's triangles in the plane z = 0 (a plate's solid part)."""
+    v = [tuple(map(float, l.split()[1:3])) for l in open(path) if l.split()[:1] == ["vertex"]]
+    return sum(0.5 * abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0))
+               for (x0, y0), (x1, y1), (x2, y2) in zip(v[0::3], v[1::3], v[2::3]))
 
 
 def main(argv):

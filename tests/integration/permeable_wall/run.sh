@@ -31,8 +31,10 @@ mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.plate" -lo
 mpirun --allow-run-as-root --oversubscribe -np 2 "$exe" -in "$here/in.plate_poly" -var PLATESTL plate.stl -log none > poly2 2>&1 \
   || { tail poly2; echo "FAIL: in.plate_poly did not run on 2 ranks"; exit 1; }
 for c in 1 2 3 4 5; do "$exe" -in "$here/in.bad" -var CASE $c -log none > bad$c 2>&1; done
-/usr/bin/python3 - <<'PY'
+/usr/bin/python3 - "$here/../../../cases/suffusion/dem" <<'PY'
 import sys
+sys.path.insert(0, sys.argv[1])
+from filter_plate_stl import stl_area
 open_ = next(l.split() for l in open("out") if l.startswith("OPEN"))
 sealed = next(l.split() for l in open("out") if l.startswith("SEALED"))
 zs, zl, z3 = float(open_[2]), float(open_[4]), float(sealed[2])
@@ -55,10 +57,7 @@ for ranks, f in ((1, "plate1"), (2, "plate2")):
 a, b = plate("plate1"), plate("plate2")
 checks.append((max(abs(p - q) for p, q in zip(a, b)) < 1e-9, "1 and 2 ranks give the same positions (to 1e-9 m)"))
 # the mesh: its solid area over [-18.5, 18.5] mm^2 (from bar edge to bar edge: 12 x 12 holes)
-tri = [tuple(map(float, l.split()[1:3])) for l in open("plate.stl") if l.split()[:1] == ["vertex"]]
-solid = sum(0.5 * abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0))
-            for (x0, y0), (x1, y1), (x2, y2) in zip(tri[0::3], tri[1::3], tri[2::3]))
-open_share = 1.0 - solid / 0.037 ** 2
+open_share = 1.0 - stl_area("plate.stl") / 0.037 ** 2
 checks.append((abs(open_share - (24.0 / 37.0) ** 2) < 1e-9,
                f"the STL plate's open share {open_share:.6f} = (12 x 2 mm / 37 mm)^2 = {(24 / 37) ** 2:.6f}"))
 # spheres on the mesh: the analytic plate's positions; the 4 mm sphere over a hole rests on its

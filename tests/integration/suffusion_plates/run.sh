@@ -24,16 +24,14 @@ scratch, case = sys.argv[1:3]
 sys.path.insert(0, os.path.join(case, "analysis"))
 sys.path.insert(0, os.path.join(case, "../../tests/integration/coupled_lib"))
 from suffusion_io import read_timeseries
+sys.path.insert(0, os.path.join(case, "dem"))
 from checklist import check, finish
+from filter_plate_stl import stl_area
 log = lambda run: open(os.path.join(scratch, run, "sphere/dem/log.liggghts"), errors="replace").read()
 plates = [l for l in log("mesh").splitlines() if l.startswith("FILTER PLATES")]
 check(len(plates) == 1 and " at z = 0 and " in plates[0], "mesh run: %s" % (plates[0] if plates else "no FILTER PLATES line"))
 check("FILTER PLATES" not in log("plane"), "plane run: no mesh plates")
-tri = [tuple(map(float, l.split()[1:3])) for l in open(os.path.join(scratch, "mesh/sphere/dem/filter_plate.stl"))
-       if l.split()[:1] == ["vertex"]]
-solid = sum(0.5 * abs((x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0))
-            for (x0, y0), (x1, y1), (x2, y2) in zip(tri[0::3], tri[1::3], tri[2::3]))
-share = solid / 0.051 ** 2
+share = stl_area(os.path.join(scratch, "mesh/sphere/dem/filter_plate.stl")) / 0.051 ** 2
 check(abs(share - (1 - (2 / 3) ** 2)) < 1e-9, "filter_plate.stl: solid share %.6f of its square, 1 - (2/3)^2 = %.6f (17 whole pitches)" % (share, 1 - (2 / 3) ** 2))
 end = {}
 for run in ("plane", "mesh"):

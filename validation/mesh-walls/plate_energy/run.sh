@@ -13,17 +13,12 @@ if [[ -n "${IDEM_PLATE_WORK:-}" ]]; then work="$IDEM_PLATE_WORK"; else work="$(m
 stl="$here/../../../cases/suffusion/dem/filter_plate_stl.py"
 /usr/bin/python3 "$stl" 0.002 0.001 0.0195 "$work/plate.stl"
 # the flat sheet: the same square, no holes (a plate whose holes are closed: opening -> 0)
-/usr/bin/python3 - "$work/flat.stl" <<'PY'
+/usr/bin/python3 - "$(dirname "$stl")" "$work/flat.stl" <<'PY'
 import sys
+sys.path.insert(0, sys.argv[1])
+from filter_plate_stl import write_stl
 h = 0.0195
-with open(sys.argv[1], "w") as f:
-    f.write("solid flat\n")
-    for t in (((-h, -h), (h, -h), (h, h)), ((-h, -h), (h, h), (-h, h))):
-        f.write("  facet normal 0 0 1\n    outer loop\n")
-        for x, y in t:
-            f.write(f"      vertex {x} {y} 0\n")
-        f.write("    endloop\n  endfacet\n")
-    f.write("endsolid flat\n")
+write_stl((((-h, -h), (h, -h), (h, h)), ((-h, -h), (h, h), (-h, h))), sys.argv[2], "flat")
 PY
 # 64 grains on a 4 mm grid, each moved off it at random (seed 3) by up to 1 mm (2 mm apart at
 # least: no pair touches at the start), 2 mm up
